@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(haze LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HAZE_WERROR "Treat warnings as errors" OFF)
+add_compile_options(-Wall -Wextra)
+if(HAZE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+# Debian's OpenImageIO CMake config references tools from another package; use pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(pugixml REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 QUIET)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+file(GLOB_RECURSE HAZE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/photons/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/integrators/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/commands/*.cpp)
+
+add_library(hazelib STATIC ${HAZE_SOURCES})
+target_include_directories(hazelib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hazelib PUBLIC embree TBB::tbb PkgConfig::OIIO pugixml::pugixml
+  fmt::fmt tinyobjloader::tinyobjloader)
+
+add_executable(haze src/app/main.cpp)
+target_link_libraries(haze PRIVATE hazelib)
+
+enable_testing()
+add_subdirectory(tests)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+file(GLOB HAZE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(HAZE_BENCH_SOURCES)
+  add_executable(haze_bench ${HAZE_BENCH_SOURCES})
+  target_link_libraries(haze_bench PRIVATE hazelib benchmark::benchmark)
+  target_compile_definitions(haze_bench PRIVATE HAZE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

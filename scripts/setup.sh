@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs haze's build dependencies from Debian packages. Idempotent: when every
+# package is present it only checks (dpkg-query) and returns at once.
+set -euo pipefail
+PKGS=(cmake ninja-build g++ pkg-config
+      libembree-dev libtbb-dev libopenimageio-dev libpugixml-dev
+      libcli11-dev libfmt-dev libtinyobjloader-dev
+      libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,112 @@
+#include "geometry/accel.h"
+
+#include <stdexcept>
+
+namespace haze {
+
+Accel::~Accel() {
+  if (scene_) rtcReleaseScene(scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+void Accel::build(const std::vector<Shape>& shapes) {
+  shapes_ = &shapes;
+  if (!device_) device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("could not create the Embree device");
+  if (scene_) rtcReleaseScene(scene_);
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const Shape& s = shapes[i];
+    RTCGeometry g;
+    if (s.kind == Shape::Kind::Sphere) {
+      g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+      v[0] = s.center.x;
+      v[1] = s.center.y;
+      v[2] = s.center.z;
+      v[3] = s.radius;
+    } else {
+      g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                  3 * sizeof(float), s.mesh.positions.size()));
+      for (size_t k = 0; k < s.mesh.positions.size(); ++k) {
+        v[3 * k] = s.mesh.positions[k].x;
+        v[3 * k + 1] = s.mesh.positions[k].y;
+        v[3 * k + 2] = s.mesh.positions[k].z;
+      }
+      auto* idx = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  3 * sizeof(unsigned), s.mesh.triangleCount()));
+      for (size_t k = 0; k < s.mesh.indices.size(); ++k) idx[k] = s.mesh.indices[k];
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(scene_, g, unsigned(i));
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(scene_);
+}
+
+bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
+  rays_.fetch_add(1, std::memory_order_relaxed);
+  if (shapes_->empty()) return false;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = ray.o.x;
+  rh.ray.org_y = ray.o.y;
+  rh.ray.org_z = ray.o.z;
+  rh.ray.dir_x = ray.d.x;
+  rh.ray.dir_y = ray.d.y;
+  rh.ray.dir_z = ray.d.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = ray.tMax;
+  rh.ray.time = 0;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+
+  const Shape& s = (*shapes_)[rh.hit.geomID];
+  hit.t = rh.ray.tfar;
+  hit.p = ray.at(hit.t);
+  hit.shape = &s;
+  hit.prim = rh.hit.primID;
+  if (s.kind == Shape::Kind::Sphere) {
+    Vec3 n = normalize(hit.p - s.center);
+    // Project onto the sphere to reduce drift of spawned rays.
+    hit.p = s.center + n * s.radius;
+    if (s.flipNormals) n = -n;
+    hit.ng = hit.ns = n;
+    hit.uv = {rh.hit.u, rh.hit.v};
+    return true;
+  }
+  const uint32_t* idx = &s.mesh.indices[3 * rh.hit.primID];
+  const Vec3 &a = s.mesh.positions[idx[0]], &b = s.mesh.positions[idx[1]],
+             &c = s.mesh.positions[idx[2]];
+  hit.ng = normalize(cross(b - a, c - a));
+  float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  if (!s.mesh.normals.empty()) {
+    Vec3 n = s.mesh.normals[idx[0]] * w + s.mesh.normals[idx[1]] * u + s.mesh.normals[idx[2]] * v;
+    float len = length(n);
+    hit.ns = len > 0 ? n / len : hit.ng;
+    // As Mitsuba: the interpolated normal decides which side is outside.
+    if (dot(hit.ns, hit.ng) < 0) hit.ng = -hit.ng;
+  } else {
+    hit.ns = hit.ng;
+  }
+  if (!s.mesh.uvs.empty()) {
+    Vec2 ta = s.mesh.uvs[idx[0]], tb = s.mesh.uvs[idx[1]], tc = s.mesh.uvs[idx[2]];
+    hit.uv = {ta.x * w + tb.x * u + tc.x * v, ta.y * w + tb.y * u + tc.y * v};
+  } else {
+    hit.uv = {u, v};
+  }
+  return true;
+}
+
+}  // namespace haze

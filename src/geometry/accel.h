@@ -1,0 +1,48 @@
+// The Embree scene: closest-hit queries against every shape.
+#pragma once
+#include <embree3/rtcore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "geometry/shape.h"
+
+namespace haze {
+
+struct SurfaceHit {
+  float t = kInfinity;
+  Vec3 p;
+  Vec3 ng;  // geometric normal, on the shape's outside (after flipNormals)
+  Vec3 ns;  // shading normal; ng is flipped into its hemisphere
+  Vec2 uv;
+  const Shape* shape = nullptr;
+  uint32_t prim = 0;
+};
+
+class Accel {
+ public:
+  Accel() = default;
+  ~Accel();
+  Accel(const Accel&) = delete;
+  Accel& operator=(const Accel&) = delete;
+
+  void build(const std::vector<Shape>& shapes);
+  // Closest hit along ray within (tMin, ray.tMax); false if none.
+  bool intersect(const Ray& ray, SurfaceHit& hit) const;
+  uint64_t raysTraced() const { return rays_.load(std::memory_order_relaxed); }
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  const std::vector<Shape>* shapes_ = nullptr;
+  mutable std::atomic<uint64_t> rays_{0};
+};
+
+// Offset for spawning rays off a surface, relative to the magnitude of the point.
+inline float rayEpsilon(const Vec3& p) {
+  float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
+  return 1e-4f * std::max(1.0f, m);
+}
+
+}  // namespace haze

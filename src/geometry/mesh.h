@@ -1,0 +1,31 @@
+// Triangle meshes in world space, and the analytic shapes' tessellations.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/transform.h"
+#include "core/vec.h"
+
+namespace haze {
+
+struct TriangleMesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;  // empty, or one per vertex
+  std::vector<Vec2> uvs;      // empty, or one per vertex
+  std::vector<uint32_t> indices;  // three per triangle
+
+  size_t triangleCount() const { return indices.size() / 3; }
+  void applyTransform(const Transform& t);
+  void flip();  // reverses the winding and the vertex normals
+  // Empty string if valid, else what is wrong (out-of-range index, non-finite vertex).
+  std::string validate() const;
+  float triangleArea(size_t tri) const;
+};
+
+// Mitsuba's unit shapes, before toWorld.
+TriangleMesh makeRectangle();  // [-1,1]^2 at z = 0, normal +z
+TriangleMesh makeCube();       // [-1,1]^3, normals outward
+TriangleMesh makeDisk(int segments = 128);  // unit disk at z = 0, normal +z
+
+}  // namespace haze

@@ -1,0 +1,46 @@
+// A shape as the renderer sees it: triangles or an analytic sphere, in world space,
+// with what sits on it (BSDF, area light) and the media on either side.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+#include "geometry/mesh.h"
+
+namespace haze {
+
+class BSDF;
+class Medium;
+class Light;
+
+struct Shape {
+  enum class Kind { Triangles, Sphere };
+  Kind kind = Kind::Triangles;
+  std::string id, type;  // scene-file id and plugin type ("obj", "sphere", ...)
+  TriangleMesh mesh;     // Kind::Triangles
+  Vec3 center;           // Kind::Sphere
+  float radius = 1;
+  bool flipNormals = false;  // spheres: normals point inward
+
+  const BSDF* bsdf = nullptr;          // nullptr: a null (index-matched) boundary
+  const Light* areaLight = nullptr;    // set if the shape emits
+  const Medium* interior = nullptr;    // on the side opposite the normal
+  const Medium* exterior = nullptr;    // on the side of the normal
+  bool isMediumTransition() const { return interior != nullptr || exterior != nullptr; }
+
+  // Uniform area sampling: per-triangle CDF built by finalize().
+  void finalize();
+  float area() const { return area_; }
+  size_t primitiveCount() const { return kind == Kind::Sphere ? 1 : mesh.triangleCount(); }
+  struct AreaSample {
+    Vec3 p, n;
+  };
+  AreaSample sampleArea(Vec2 u, float uSel) const;
+
+ private:
+  float area_ = 0;
+  std::vector<float> cdf_;
+};
+
+}  // namespace haze

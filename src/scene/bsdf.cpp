@@ -1,0 +1,173 @@
+#include "scene/bsdf.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/sampling.h"
+#include "scene/fresnel.h"
+
+namespace haze {
+namespace {
+std::string colorStr(const Color& c) { return fmt::format("({}, {}, {})", c.r, c.g, c.b); }
+}  // namespace
+
+// --- diffuse (Lambert) ---
+Color DiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode) const {
+  if (wo.z <= 0 || wi.z <= 0) return Color(0.0f);
+  return r_ * (kInvPi * wi.z);
+}
+float DiffuseBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
+  return wo.z > 0 ? cosineHemispherePdf(wi.z) : 0.0f;
+}
+bool DiffuseBSDF::sample(const Vec3& wo, Vec2 u, float, TransportMode, BSDFSample& out) const {
+  if (wo.z <= 0) return false;
+  out.wi = sampleCosineHemisphere(u);
+  out.pdf = cosineHemispherePdf(out.wi.z);
+  if (out.pdf <= 0) return false;
+  out.weight = r_;
+  out.delta = false;
+  out.transmitted = false;
+  return true;
+}
+std::string DiffuseBSDF::describe() const { return "diffuse reflectance=" + colorStr(r_); }
+
+// --- smooth dielectric ---
+bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode mode,
+                            BSDFSample& out) const {
+  float cosT = 0;
+  float F = fresnelDielectric(wo.z, eta_, &cosT);
+  out.delta = true;
+  out.pdf = 1;
+  if (uLobe < F) {
+    out.wi = {-wo.x, -wo.y, wo.z};
+    out.weight = specR_;
+    out.transmitted = false;
+    return true;
+  }
+  // Refraction: n_i sin_i = n_t sin_t; the tangential part scales by n_i / n_t.
+  float etaRel = wo.z > 0 ? eta_ : 1.0f / eta_;  // n_t / n_i
+  float inv = 1.0f / etaRel;
+  out.wi = {-wo.x * inv, -wo.y * inv, wo.z > 0 ? -cosT : cosT};
+  out.transmitted = true;
+  // Radiance is compressed into the smaller solid angle: L_t = L_i (n_t / n_i)^2, so a
+  // radiance path gathering through the interface is scaled by (n_i / n_t)^2 when read
+  // from wo's side (Veach 1997, section 5.2). Importance (photon power) is not.
+  out.weight = specT_;
+  if (mode == TransportMode::Radiance) out.weight *= inv * inv;
+  return true;
+}
+std::string DielectricBSDF::describe() const {
+  return fmt::format("dielectric eta={}", eta_);
+}
+
+// --- thin dielectric ---
+bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode,
+                                BSDFSample& out) const {
+  float F = fresnelDielectric(std::abs(wo.z), eta_);
+  // Sum of the geometric series of interreflections inside the sheet.
+  float R = F < 1.0f ? 2.0f * F / (1.0f + F) : 1.0f;
+  out.delta = true;
+  out.pdf = 1;
+  if (uLobe < R) {
+    out.wi = {-wo.x, -wo.y, wo.z};
+    out.weight = specR_;
+    out.transmitted = false;
+  } else {
+    out.wi = -wo;
+    out.weight = specT_;
+    out.transmitted = true;
+  }
+  return true;
+}
+std::string ThinDielectricBSDF::describe() const {
+  return fmt::format("thindielectric eta={}", eta_);
+}
+
+// --- smooth conductor ---
+bool ConductorBSDF::sample(const Vec3& wo, Vec2, float, TransportMode, BSDFSample& out) const {
+  if (wo.z <= 0) return false;
+  out.wi = {-wo.x, -wo.y, wo.z};
+  out.delta = true;
+  out.pdf = 1;
+  out.transmitted = false;
+  out.weight = mirror_ ? specR_ : specR_ * fresnelConductor(wo.z, eta_, k_);
+  return true;
+}
+std::string ConductorBSDF::describe() const {
+  if (mirror_) return "conductor (mirror) specularReflectance=" + colorStr(specR_);
+  return "conductor eta=" + colorStr(eta_) + " k=" + colorStr(k_);
+}
+
+// --- smooth plastic ---
+PlasticBSDF::PlasticBSDF(float eta, const Color& diffuse, const Color& specular, bool nonlinear)
+    : eta_(eta), diffuse_(diffuse), specular_(specular), nonlinear_(nonlinear) {
+  fdrInt_ = fresnelDiffuseReflectance(1.0f / eta_);
+  float sLum = specular_.luminance(), dLum = diffuse_.luminance();
+  specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
+  for (int c = 0; c < 3; ++c)
+    diffuseScaled_[c] = nonlinear_ ? diffuse_[c] / (1.0f - diffuse_[c] * fdrInt_)
+                                   : diffuse_[c] / (1.0f - fdrInt_);
+}
+
+float PlasticBSDF::specularProbability(float Fi) const {
+  float s = Fi * specWeight_, d = (1.0f - Fi) * (1.0f - specWeight_);
+  return s + d > 0 ? s / (s + d) : 0.0f;
+}
+
+Color PlasticBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode) const {
+  if (wo.z <= 0 || wi.z <= 0) return Color(0.0f);
+  float Fo = fresnelDielectric(wo.z, eta_), Fi = fresnelDielectric(wi.z, eta_);
+  return diffuseScaled_ * (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
+}
+
+float PlasticBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0.0f;
+  float Fo = fresnelDielectric(wo.z, eta_);
+  return cosineHemispherePdf(wi.z) * (1.0f - specularProbability(Fo));
+}
+
+bool PlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+                         BSDFSample& out) const {
+  if (wo.z <= 0) return false;
+  float Fo = fresnelDielectric(wo.z, eta_);
+  float pSpec = specularProbability(Fo);
+  out.transmitted = false;
+  if (uLobe < pSpec) {
+    out.wi = {-wo.x, -wo.y, wo.z};
+    out.delta = true;
+    out.pdf = 1;
+    out.weight = specular_ * (Fo / pSpec);
+    return true;
+  }
+  out.wi = sampleCosineHemisphere(u);
+  out.delta = false;
+  out.pdf = pdf(wo, out.wi);
+  if (out.pdf <= 0) return false;
+  out.weight = eval(wo, out.wi, mode) / out.pdf;
+  return true;
+}
+std::string PlasticBSDF::describe() const {
+  return fmt::format("plastic eta={} diffuseReflectance={} specularReflectance={}", eta_,
+                     colorStr(diffuse_), colorStr(specular_));
+}
+
+// --- two-sided wrapper ---
+namespace {
+Vec3 flipZ(const Vec3& v) { return {v.x, v.y, -v.z}; }
+}  // namespace
+Color TwoSidedBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode mode) const {
+  return wo.z < 0 ? inner_->eval(flipZ(wo), flipZ(wi), mode) : inner_->eval(wo, wi, mode);
+}
+float TwoSidedBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
+  return wo.z < 0 ? inner_->pdf(flipZ(wo), flipZ(wi)) : inner_->pdf(wo, wi);
+}
+bool TwoSidedBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+                          BSDFSample& out) const {
+  if (wo.z >= 0) return inner_->sample(wo, u, uLobe, mode, out);
+  if (!inner_->sample(flipZ(wo), u, uLobe, mode, out)) return false;
+  out.wi = flipZ(out.wi);
+  return true;
+}
+
+}  // namespace haze

@@ -1,0 +1,45 @@
+#include "scene/scene.h"
+
+namespace haze {
+
+void Scene::finalize() {
+  bounds = Bounds3();
+  for (auto& s : shapes) {
+    s.finalize();
+    if (s.kind == Shape::Kind::Sphere) {
+      bounds.expand(s.center - Vec3(s.radius));
+      bounds.expand(s.center + Vec3(s.radius));
+    } else {
+      for (const auto& p : s.mesh.positions) bounds.expand(p);
+    }
+  }
+  for (auto& l : lights) l->preprocess(bounds);
+  accel.build(shapes);
+}
+
+const Medium* Scene::mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current) {
+  if (!hit.shape->isMediumTransition()) return current;
+  return dot(d, hit.ng) > 0 ? hit.shape->exterior : hit.shape->interior;
+}
+
+Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng) const {
+  Color tr(1.0f);
+  float remaining = dist;
+  for (int crossings = 0; crossings < 256; ++crossings) {
+    Ray ray{p, d, remaining};
+    SurfaceHit hit;
+    bool found = intersect(ray, hit);
+    float seg = found ? hit.t : remaining;
+    if (m) tr *= m->transmittance(ray, seg, rng);
+    if (!found) return tr;
+    if (hit.shape->bsdf) return Color(0.0f);
+    if (tr.isBlack()) return tr;
+    m = mediumAfter(hit, d, m);
+    p = hit.p + d * rayEpsilon(hit.p);
+    if (remaining < kInfinity) remaining -= hit.t + rayEpsilon(hit.p);
+    if (remaining <= 0) return tr;
+  }
+  return tr;
+}
+
+}  // namespace haze

@@ -1,0 +1,49 @@
+// The assembled scene: everything the integrators read, owned in one place.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/accel.h"
+#include "geometry/shape.h"
+#include "scene/bsdf.h"
+#include "scene/camera.h"
+#include "scene/film.h"
+#include "scene/light.h"
+#include "scene/medium.h"
+#include "scene/properties.h"
+
+namespace haze {
+
+class Scene {
+ public:
+  std::string sourceFile;
+  std::vector<Shape> shapes;
+  std::vector<std::shared_ptr<const BSDF>> bsdfs;
+  std::vector<std::shared_ptr<Medium>> media;
+  std::vector<std::shared_ptr<Light>> lights;
+  const Light* environment = nullptr;  // the constant emitter, if any
+  std::optional<Camera> camera;
+  Film film;
+  int sampleCount = 4;
+  Properties integrator{"integrator", "volpath", {}};
+  Bounds3 bounds;
+  Accel accel;
+
+  // Builds the ray-casting structure, shape sampling tables, light preprocessing.
+  void finalize();
+
+  // Closest surface along the ray, or none.
+  bool intersect(const Ray& ray, SurfaceHit& hit) const { return accel.intersect(ray, hit); }
+
+  // Transmittance from p toward direction d over distance dist (kInfinity: to
+  // infinity), starting in medium m; passes through null (index-matched) boundaries,
+  // tracking the medium, and is zero if any other surface is in the way.
+  Color transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng) const;
+
+  // The medium a ray enters when it leaves hit toward direction d.
+  static const Medium* mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current);
+};
+
+}  // namespace haze

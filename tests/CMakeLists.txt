@@ -1,0 +1,8 @@
+file(GLOB HAZE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(haze_tests ${HAZE_TEST_SOURCES})
+target_link_libraries(haze_tests PRIVATE hazelib GTest::gtest GTest::gtest_main)
+target_compile_definitions(haze_tests PRIVATE
+  HAZE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HAZE_BINARY="$<TARGET_FILE:haze>")
+add_dependencies(haze_tests haze)
+include(GoogleTest)
+gtest_discover_tests(haze_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
