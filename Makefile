@@ -22,8 +22,7 @@ build: setup $(BUILD)/CMakeCache.txt
 
 render: build
 	@mkdir -p out
-	./$(BUILD)/haze render scenes/smoky-cornell.xml -o out/smoky-cornell.exr
-	./$(BUILD)/haze render scenes/smoky-cornell.xml -o out/smoky-cornell.png --quiet --spp 16
+	./$(BUILD)/haze render scenes/smoky-cornell.xml -o out/smoky-cornell.exr -o out/smoky-cornell.png
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -1,1 +1,61 @@
-int main() { return 0; }
+// haze: volumetric photon density estimation. `haze render`, `haze info`.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/commands/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  using namespace haze;
+  CLI::App app{"haze: a renderer for participating media by photon density estimation"};
+  app.require_subcommand(1);
+
+  RenderArgs r;
+  std::vector<std::string> defines;
+  auto* render = app.add_subcommand("render", "render a scene to an image");
+  render->add_option("scene", r.scene, "scene file (Mitsuba 0.6 XML)")->required();
+  render->add_option("-o,--output", r.outputs, "output image (.exr .pfm .hdr .png); repeatable")
+      ->required();
+  render->add_option("--spp", r.spp, "samples per pixel (overrides the sampler's sampleCount)");
+  render->add_option("--time", r.time, "render in passes for this many seconds");
+  render->add_option("--threads", r.threads, "worker threads (default: all cores)");
+  render->add_option("--seed", r.seed, "random seed");
+  render->add_option("--integrator", r.integrator, "replace the scene's integrator");
+  render->add_option("-D", defines, "define $name for the scene file (name=value)");
+  render->add_option("--stats", r.statsFile, "write the summary as JSON");
+  render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
+
+  std::string infoScene;
+  std::vector<std::string> infoDefines;
+  auto* info = app.add_subcommand("info", "print what a scene file loads");
+  info->add_option("scene", infoScene, "scene file")->required();
+  info->add_option("-D", infoDefines, "define $name (name=value)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "haze: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (*render) {
+      for (const auto& d : defines) addDefine(r.defines, d);
+      return runRender(r);
+    }
+    std::map<std::string, std::string> defs;
+    for (const auto& d : infoDefines) addDefine(defs, d);
+    return runInfo(infoScene, defs);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "haze: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -26,8 +26,7 @@ class InputError : public std::runtime_error {
 };
 
 template <typename... Args>
-[[noreturn]] void throwInput(const SourceLoc& loc, fmt::format_string<Args...> f,
-                             Args&&... args) {
+[[noreturn]] void throwInput(const SourceLoc& loc, fmt::format_string<Args...> f, Args&&... args) {
   throw InputError(loc, fmt::format(f, std::forward<Args>(args)...));
 }
 

@@ -34,9 +34,7 @@ inline Vec3 sampleCosineHemisphere(Vec2 u) {
   float z = std::sqrt(std::max(0.0f, 1.0f - d.x * d.x - d.y * d.y));
   return {d.x, d.y, z};
 }
-inline float cosineHemispherePdf(float cosTheta) {
-  return cosTheta > 0 ? cosTheta * kInvPi : 0.0f;
-}
+inline float cosineHemispherePdf(float cosTheta) { return cosTheta > 0 ? cosTheta * kInvPi : 0.0f; }
 
 // Uniform direction in the cone around +z with cos(half angle) = cosMax.
 inline Vec3 sampleUniformCone(Vec2 u, float cosMax) {

@@ -90,8 +90,8 @@ Transform Transform::scale(const Vec3& s) {
 }
 
 Transform Transform::rotate(const Vec3& axis, float angleDeg) {
-  double len = std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y +
-                         double(axis.z) * axis.z);
+  double len =
+      std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
   double x = axis.x / len, y = axis.y / len, z = axis.z / len;
   double th = double(angleDeg) * 3.14159265358979323846 / 180.0;
   double c = std::cos(th), s = std::sin(th), t = 1.0 - c;

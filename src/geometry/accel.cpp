@@ -29,9 +29,9 @@ void Accel::build(const std::vector<Shape>& shapes) {
       v[3] = s.radius;
     } else {
       g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(
-          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                  3 * sizeof(float), s.mesh.positions.size()));
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            s.mesh.positions.size()));
       for (size_t k = 0; k < s.mesh.positions.size(); ++k) {
         v[3 * k] = s.mesh.positions[k].x;
         v[3 * k + 1] = s.mesh.positions[k].y;

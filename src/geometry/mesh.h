@@ -11,8 +11,8 @@ namespace haze {
 
 struct TriangleMesh {
   std::vector<Vec3> positions;
-  std::vector<Vec3> normals;  // empty, or one per vertex
-  std::vector<Vec2> uvs;      // empty, or one per vertex
+  std::vector<Vec3> normals;      // empty, or one per vertex
+  std::vector<Vec2> uvs;          // empty, or one per vertex
   std::vector<uint32_t> indices;  // three per triangle
 
   size_t triangleCount() const { return indices.size() / 3; }
@@ -24,8 +24,8 @@ struct TriangleMesh {
 };
 
 // Mitsuba's unit shapes, before toWorld.
-TriangleMesh makeRectangle();  // [-1,1]^2 at z = 0, normal +z
-TriangleMesh makeCube();       // [-1,1]^3, normals outward
+TriangleMesh makeRectangle();               // [-1,1]^2 at z = 0, normal +z
+TriangleMesh makeCube();                    // [-1,1]^3, normals outward
 TriangleMesh makeDisk(int segments = 128);  // unit disk at z = 0, normal +z
 
 }  // namespace haze

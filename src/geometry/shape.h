@@ -23,10 +23,10 @@ struct Shape {
   float radius = 1;
   bool flipNormals = false;  // spheres: normals point inward
 
-  const BSDF* bsdf = nullptr;          // nullptr: a null (index-matched) boundary
-  const Light* areaLight = nullptr;    // set if the shape emits
-  const Medium* interior = nullptr;    // on the side opposite the normal
-  const Medium* exterior = nullptr;    // on the side of the normal
+  const BSDF* bsdf = nullptr;        // nullptr: a null (index-matched) boundary
+  const Light* areaLight = nullptr;  // set if the shape emits
+  const Medium* interior = nullptr;  // on the side opposite the normal
+  const Medium* exterior = nullptr;  // on the side of the normal
   bool isMediumTransition() const { return interior != nullptr || exterior != nullptr; }
 
   // Uniform area sampling: per-triangle CDF built by finalize().

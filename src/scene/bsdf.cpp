@@ -57,9 +57,7 @@ bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode mod
   if (mode == TransportMode::Radiance) out.weight *= inv * inv;
   return true;
 }
-std::string DielectricBSDF::describe() const {
-  return fmt::format("dielectric eta={}", eta_);
-}
+std::string DielectricBSDF::describe() const { return fmt::format("dielectric eta={}", eta_); }
 
 // --- thin dielectric ---
 bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode,
@@ -106,8 +104,8 @@ PlasticBSDF::PlasticBSDF(float eta, const Color& diffuse, const Color& specular,
   float sLum = specular_.luminance(), dLum = diffuse_.luminance();
   specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
   for (int c = 0; c < 3; ++c)
-    diffuseScaled_[c] = nonlinear_ ? diffuse_[c] / (1.0f - diffuse_[c] * fdrInt_)
-                                   : diffuse_[c] / (1.0f - fdrInt_);
+    diffuseScaled_[c] =
+        nonlinear_ ? diffuse_[c] / (1.0f - diffuse_[c] * fdrInt_) : diffuse_[c] / (1.0f - fdrInt_);
 }
 
 float PlasticBSDF::specularProbability(float Fi) const {

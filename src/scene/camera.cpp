@@ -65,9 +65,10 @@ std::string Camera::describe() const {
   Vec3 o = toWorld_.point({0, 0, 0});
   Vec3 d = normalize(toWorld_.vector({0, 0, 1}));
   if (kind_ == Kind::Perspective)
-    return fmt::format("perspective {}x{} fov(x)={:.4g} origin=({}, {}, {}) dir=({:.4g}, {:.4g}, "
-                       "{:.4g}) nearClip={} farClip={}",
-                       width_, height_, fovX_, o.x, o.y, o.z, d.x, d.y, d.z, near_, far_);
+    return fmt::format(
+        "perspective {}x{} fov(x)={:.4g} origin=({}, {}, {}) dir=({:.4g}, {:.4g}, "
+        "{:.4g}) nearClip={} farClip={}",
+        width_, height_, fovX_, o.x, o.y, o.z, d.x, d.y, d.z, near_, far_);
   return fmt::format("orthographic {}x{} origin=({}, {}, {}) dir=({:.4g}, {:.4g}, {:.4g})", width_,
                      height_, o.x, o.y, o.z, d.x, d.y, d.z);
 }

@@ -14,8 +14,8 @@ class Camera {
  public:
   enum class Kind { Perspective, Orthographic };
   // fovDeg is the horizontal field of view in degrees (perspective only).
-  Camera(Kind kind, const Transform& toWorld, int width, int height, float fovXDeg,
-         float nearClip, float farClip);
+  Camera(Kind kind, const Transform& toWorld, int width, int height, float fovXDeg, float nearClip,
+         float farClip);
   // filmPos in pixels, continuous: [0, width) x [0, height).
   Ray generateRay(Vec2 filmPos) const;
   std::string describe() const;

@@ -12,8 +12,8 @@ namespace haze {
 struct FilmFilter {
   enum class Kind { Box, Tent, Gaussian };
   Kind kind = Kind::Gaussian;
-  float radius = 2.0f;   // box 0.5, tent 1, gaussian 4 stddev (Mitsuba's defaults)
-  float stddev = 0.5f;   // gaussian only
+  float radius = 2.0f;  // box 0.5, tent 1, gaussian 4 stddev (Mitsuba's defaults)
+  float stddev = 0.5f;  // gaussian only
   // Offset from the pixel centre, in pixels.
   Vec2 sampleOffset(Rng& rng) const;
   std::string describe() const;

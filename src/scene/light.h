@@ -13,10 +13,10 @@ struct Shape;
 class Medium;
 
 struct LightSample {
-  Vec3 wi;               // from the reference point toward the light
+  Vec3 wi;                 // from the reference point toward the light
   float dist = kInfinity;  // distance to the light point (kInfinity: at infinity)
-  Color Li;              // incident radiance (delta lights: intensity / d^2 or irradiance)
-  float pdf = 0;         // solid-angle density; 1 for delta lights
+  Color Li;                // incident radiance (delta lights: intensity / d^2 or irradiance)
+  float pdf = 0;           // solid-angle density; 1 for delta lights
   bool delta = false;
 };
 

@@ -50,10 +50,11 @@ MediumSample HomogeneousMedium::sampleDistance(const Ray&, float tMax, Rng& rng)
 std::string HomogeneousMedium::describe() const {
   Color albedo;
   for (int c = 0; c < 3; ++c) albedo[c] = sigmaT_[c] > 0 ? sigmaS_[c] / sigmaT_[c] : 0.0f;
-  return fmt::format("homogeneous sigmaA=({}, {}, {}) sigmaS=({}, {}, {}) albedo=({:.3g}, {:.3g}, "
-                     "{:.3g}) phase={}",
-                     sigmaA_.r, sigmaA_.g, sigmaA_.b, sigmaS_.r, sigmaS_.g, sigmaS_.b, albedo.r,
-                     albedo.g, albedo.b, phase_->describe());
+  return fmt::format(
+      "homogeneous sigmaA=({}, {}, {}) sigmaS=({}, {}, {}) albedo=({:.3g}, {:.3g}, "
+      "{:.3g}) phase={}",
+      sigmaA_.r, sigmaA_.g, sigmaA_.b, sigmaS_.r, sigmaS_.g, sigmaS_.b, albedo.r, albedo.g,
+      albedo.b, phase_->describe());
 }
 
 }  // namespace haze

@@ -59,9 +59,7 @@ std::string nearestName(const std::string& name, const std::vector<std::string>&
   return best;
 }
 
-std::string Properties::pluginName() const {
-  return fmt::format("<{} type=\"{}\">", kind_, type_);
-}
+std::string Properties::pluginName() const { return fmt::format("<{} type=\"{}\">", kind_, type_); }
 
 void Properties::set(const std::string& name, Kind kind, Value v, const SourceLoc& loc) {
   if (values_.count(name))
@@ -218,10 +216,9 @@ void Properties::checkAllUsed() const {
     std::vector<std::string> allowed(queried_.begin(), queried_.end());
     std::string near = nearestName(n, allowed);
     std::string list = allowed.empty() ? "none" : fmt::format("{}", fmt::join(allowed, ", "));
-    throw InputError(locOf(n), fmt::format("{}: unknown parameter '{}'{}; allowed: {}",
-                                           pluginName(), n,
-                                           near.empty() ? "" : " (did you mean '" + near + "'?)",
-                                           list));
+    throw InputError(locOf(n),
+                     fmt::format("{}: unknown parameter '{}'{}; allowed: {}", pluginName(), n,
+                                 near.empty() ? "" : " (did you mean '" + near + "'?)", list));
   }
 }
 

@@ -51,8 +51,8 @@ class Properties {
   Transform getTransform(const std::string& name, const Transform& def) const;
 
   // Validating getters.
-  float getFloatInRange(const std::string& name, float def, float lo, float hi,
-                        bool openLo = false, bool openHi = false) const;
+  float getFloatInRange(const std::string& name, float def, float lo, float hi, bool openLo = false,
+                        bool openHi = false) const;
   int getIntInRange(const std::string& name, int def, int lo, int hi) const;
   Color getNonNegativeColor(const std::string& name, const Color& def) const;
   std::string getEnum(const std::string& name, const std::string& def,

@@ -1,0 +1,29 @@
+// The `haze` subcommands. Each returns the process exit status: 0 success, 2 bad input
+// or usage, 1 internal error (the caller maps exceptions the same way).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace haze {
+
+struct RenderArgs {
+  std::string scene;
+  std::vector<std::string> outputs;
+  int spp = -1;
+  double time = -1;
+  int threads = 0;
+  unsigned long long seed = 0;
+  std::string integrator;
+  std::map<std::string, std::string> defines;
+  std::string statsFile;
+  bool quiet = false;
+};
+
+int runRender(const RenderArgs& args);
+int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines);
+
+// Parses "name=value" into defines; throws InputError on a malformed one.
+void addDefine(std::map<std::string, std::string>& defines, const std::string& nameValue);
+
+}  // namespace haze

@@ -1,0 +1,102 @@
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+
+#include "app/commands/commands.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "integrators/integrator.h"
+#include "integrators/render.h"
+#include "io/image_io.h"
+#include "io/scene_loader.h"
+
+namespace haze {
+namespace {
+std::atomic<bool> gInterrupt{false};
+extern "C" void onSigint(int) { gInterrupt.store(true); }
+
+double peakMemoryMiB() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+}  // namespace
+
+void addDefine(std::map<std::string, std::string>& defines, const std::string& nv) {
+  auto eq = nv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("-D expects name=value, got '{}'", nv));
+  defines[nv.substr(0, eq)] = nv.substr(eq + 1);
+}
+
+int runRender(const RenderArgs& args) {
+  using Clock = std::chrono::steady_clock;
+  setLogQuiet(args.quiet);
+  if (args.outputs.empty()) throw InputError("render needs an output file (-o OUT.exr)");
+  for (const auto& o : args.outputs) checkOutputPath(o);
+  if (args.spp == 0 || args.spp < -1) throw InputError("--spp must be at least 1");
+  if (args.time == 0 || args.time < -1) throw InputError("--time must be positive");
+  if (args.threads < 0) throw InputError("--threads must be at least 1");
+
+  int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+
+  auto t0 = Clock::now();
+  std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines);
+  if (!args.integrator.empty())
+    scene->integrator = Properties("integrator", args.integrator, {"haze", 0});
+  std::unique_ptr<Integrator> integrator = makeIntegrator(scene->integrator);
+  double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  RenderOptions opt;
+  opt.spp = args.spp;
+  opt.timeLimit = args.time;
+  opt.seed = args.seed;
+  opt.interrupt = &gInterrupt;
+  opt.progress = !args.quiet;
+  gInterrupt = false;
+  auto previous = std::signal(SIGINT, onSigint);
+  RenderStats stats;
+  Image img = render(*scene, *integrator, opt, stats);
+  std::signal(SIGINT, previous);
+  for (const auto& o : args.outputs) writeImage(o, img);
+
+  uint64_t rays = scene->accel.raysTraced();
+  double mem = peakMemoryMiB();
+  if (!args.quiet) {
+    std::string extra;
+    for (const auto& [k, v] : integrator->statistics()) extra += fmt::format(", {} {}", k, v);
+    fmt::print(stderr,
+               "haze: {} ({}), load {:.2f}s, render {:.2f}s, {} passes, {} spp, {} threads, "
+               "{} rays, peak memory {:.0f} MiB{}{}{}\n",
+               args.outputs.front(), integrator->name(), loadSeconds, stats.seconds, stats.passes,
+               stats.spp, threads, rays, mem, extra,
+               stats.nonFiniteSamples
+                   ? fmt::format(", {} non-finite samples dropped", stats.nonFiniteSamples)
+                   : "",
+               stats.interrupted ? " (interrupted: image of the finished passes)" : "");
+  }
+  if (!args.statsFile.empty()) {
+    std::ofstream js(args.statsFile);
+    if (!js) throw InputError(fmt::format("cannot write stats file '{}'", args.statsFile));
+    js << fmt::format(
+        "{{\n  \"scene\": \"{}\",\n  \"integrator\": \"{}\",\n  \"output\": \"{}\",\n"
+        "  \"width\": {},\n  \"height\": {},\n  \"load_seconds\": {},\n  \"render_seconds\": {},\n"
+        "  \"passes\": {},\n  \"spp\": {},\n  \"threads\": {},\n  \"rays\": {},\n"
+        "  \"peak_memory_mib\": {},\n  \"nonfinite_samples\": {},\n  \"interrupted\": {}",
+        args.scene, integrator->name(), args.outputs.front(), img.width, img.height, loadSeconds,
+        stats.seconds, stats.passes, stats.spp, threads, rays, mem, stats.nonFiniteSamples,
+        stats.interrupted ? "true" : "false");
+    for (const auto& [k, v] : integrator->statistics()) js << fmt::format(",\n  \"{}\": {}", k, v);
+    js << "\n}\n";
+  }
+  return 0;
+}
+
+}  // namespace haze

@@ -1,0 +1,42 @@
+// The integrator interface the render loop drives, and the factory that builds one
+// from the scene file's <integrator> parameters.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/color.h"
+#include "core/rng.h"
+#include "scene/scene.h"
+
+namespace haze {
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Samples per pixel one pass renders; a pass is the unit --time counts in.
+  virtual int samplesPerPass(const Scene& scene) const {
+    (void)scene;
+    return 1;
+  }
+  // Called before each pass (e.g. to trace the pass's photons); pass counts from 0.
+  virtual void beginPass(const Scene& scene, int pass, uint64_t seed) {
+    (void)scene, (void)pass, (void)seed;
+  }
+  // Radiance arriving along the camera ray (one sample).
+  virtual Color Li(const Scene& scene, const Ray& ray, Rng& rng) const = 0;
+  virtual std::string name() const = 0;
+  // Every parameter with the value in force (defaults included), for `haze info`.
+  virtual std::vector<std::pair<std::string, std::string>> parameters() const = 0;
+  // Extra figures for the summary (name, value).
+  virtual std::vector<std::pair<std::string, double>> statistics() const { return {}; }
+};
+
+// Builds the integrator named by props.pluginType(); unknown names or parameters throw
+// InputError.
+std::unique_ptr<Integrator> makeIntegrator(const Properties& props);
+std::vector<std::string> integratorNames();
+
+}  // namespace haze

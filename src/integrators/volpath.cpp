@@ -1,0 +1,160 @@
+#include "integrators/volpath.h"
+
+#include <fmt/format.h>
+
+#include "core/sampling.h"
+
+namespace haze {
+
+VolPathIntegrator::VolPathIntegrator(const Properties& props) {
+  maxDepth_ = props.getIntInRange("maxDepth", -1, -1, 1 << 20);
+  rrDepth_ = props.getIntInRange("rrDepth", 5, 1, 1 << 20);
+  hideEmitters_ = props.getBool("hideEmitters", false);
+  props.ignore({"strictNormals"}, "haze always uses the geometric normal for the side test");
+  props.checkAllUsed();
+}
+
+std::vector<std::pair<std::string, std::string>> VolPathIntegrator::parameters() const {
+  return {{"maxDepth", fmt::format("{}", maxDepth_)},
+          {"rrDepth", fmt::format("{}", rrDepth_)},
+          {"hideEmitters", hideEmitters_ ? "true" : "false"}};
+}
+
+namespace {
+// Spawns a ray off a surface on the side of direction d.
+Ray spawn(const SurfaceHit& hit, const Vec3& d) {
+  float side = dot(d, hit.ng) > 0 ? 1.0f : -1.0f;
+  return {hit.p + hit.ng * (side * rayEpsilon(hit.p)), d, kInfinity};
+}
+}  // namespace
+
+Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo,
+                                      const Medium* medium, const SurfaceHit* hit, Rng& rng) const {
+  if (scene.lights.empty()) return Color(0.0f);
+  size_t n = scene.lights.size();
+  size_t idx = std::min(size_t(rng.next1D() * float(n)), n - 1);
+  const Light& light = *scene.lights[idx];
+  float selectPdf = 1.0f / float(n);
+  Vec2 u = rng.next2D();
+  LightSample ls = light.sampleLi(p, u, rng.next1D());
+  if (ls.pdf <= 0 || ls.Li.isBlack()) return Color(0.0f);
+
+  Color f;
+  float scatterPdf;
+  Vec3 origin = p;
+  const Medium* shadowMedium = medium;
+  if (hit) {
+    Frame frame(hit->ns);
+    Vec3 woL = frame.toLocal(wo), wiL = frame.toLocal(ls.wi);
+    f = hit->shape->bsdf->eval(woL, wiL, TransportMode::Radiance);
+    // Reject light that would leak through the geometric surface.
+    bool reflect = dot(ls.wi, hit->ng) * dot(wo, hit->ng) > 0;
+    if ((reflect && wiL.z * woL.z < 0) || (!reflect && wiL.z * woL.z > 0)) return Color(0.0f);
+    scatterPdf = hit->shape->bsdf->pdf(woL, wiL);
+    Ray r = spawn(*hit, ls.wi);
+    origin = r.o;
+    shadowMedium = Scene::mediumAfter(*hit, ls.wi, medium);
+  } else {
+    float ph = medium->phase().eval(wo, ls.wi);
+    f = Color(ph);
+    scatterPdf = ph;
+  }
+  if (f.isBlack()) return Color(0.0f);
+  float dist = ls.dist < kInfinity ? ls.dist * (1.0f - 1e-4f) - rayEpsilon(origin) : kInfinity;
+  Color tr = scene.transmittance(origin, ls.wi, dist, shadowMedium, rng);
+  if (tr.isBlack()) return Color(0.0f);
+  float w = ls.delta ? 1.0f : powerHeuristic(ls.pdf * selectPdf, scatterPdf);
+  return f * tr * ls.Li * (w / (ls.pdf * selectPdf));
+}
+
+Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
+  Color L(0.0f), beta(1.0f);
+  Ray ray = cameraRay;
+  const Medium* medium = scene.camera->medium;
+  int depth = 0;  // scattering vertices so far; a path with k of them has depth k + 1
+  bool specular = true;
+  float prevPdf = 0;
+  Vec3 prevP = ray.o;
+  const float selectPdf = scene.lights.empty() ? 0.0f : 1.0f / float(scene.lights.size());
+
+  for (int guard = 0; guard < 100000; ++guard) {
+    SurfaceHit hit;
+    bool found = scene.intersect(ray, hit);
+    float tMax = found ? hit.t : kInfinity;
+    MediumSample ms;
+    if (medium) {
+      ms = medium->sampleDistance(ray, tMax, rng);
+      beta *= ms.weight;
+      if (beta.isBlack()) break;
+    }
+    if (ms.scattered) {
+      ++depth;
+      if (maxDepth_ >= 0 && depth >= maxDepth_) break;
+      Vec3 p = ray.at(ms.t);
+      Vec3 wo = -ray.d;
+      L += beta * sampleDirect(scene, p, wo, medium, nullptr, rng);
+      PhaseSample ps = medium->phase().sample(wo, rng.next2D());
+      if (ps.pdf <= 0) break;
+      specular = false;
+      prevPdf = ps.pdf;
+      prevP = p;
+      ray = {p, ps.wi, kInfinity};
+    } else {
+      if (!found) {
+        if (scene.environment && !(hideEmitters_ && depth == 0)) {
+          Color Le = scene.environment->Le({}, -ray.d);
+          float w = specular
+                        ? 1.0f
+                        : powerHeuristic(
+                              prevPdf, scene.environment->pdfLi(prevP, ray.d, {}, {}) * selectPdf);
+          L += beta * Le * w;
+        }
+        break;
+      }
+      if (hit.shape->areaLight && !(hideEmitters_ && depth == 0)) {
+        Color Le = hit.shape->areaLight->Le(hit.ng, -ray.d);
+        if (!Le.isBlack()) {
+          float w = specular
+                        ? 1.0f
+                        : powerHeuristic(
+                              prevPdf,
+                              hit.shape->areaLight->pdfLi(prevP, ray.d, hit.p, hit.ng) * selectPdf);
+          L += beta * Le * w;
+        }
+      }
+      const BSDF* bsdf = hit.shape->bsdf;
+      if (!bsdf) {  // index-matched boundary: cross it without scattering
+        medium = Scene::mediumAfter(hit, ray.d, medium);
+        ray = spawn(hit, ray.d);
+        continue;
+      }
+      ++depth;
+      if (maxDepth_ >= 0 && depth >= maxDepth_) break;
+      Vec3 wo = -ray.d;
+      if (!bsdf->isDelta()) L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, rng);
+      Frame frame(hit.ns);
+      Vec3 woL = frame.toLocal(wo);
+      BSDFSample bs;
+      float uLobe = rng.next1D();
+      if (!bsdf->sample(woL, rng.next2D(), uLobe, TransportMode::Radiance, bs)) break;
+      Vec3 wi = frame.toWorld(bs.wi);
+      bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
+      if (reflect == bs.transmitted) break;  // shading normal disagrees with geometry
+      beta *= bs.weight;
+      if (beta.isBlack()) break;
+      specular = bs.delta;
+      prevPdf = bs.pdf;
+      prevP = hit.p;
+      medium = Scene::mediumAfter(hit, wi, medium);
+      ray = spawn(hit, wi);
+    }
+    if (depth >= rrDepth_) {
+      float q = std::min(beta.maxValue(), 0.95f);
+      if (rng.next1D() >= q) break;
+      beta = beta / q;
+    }
+  }
+  return L;
+}
+
+}  // namespace haze

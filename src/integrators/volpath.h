@@ -1,0 +1,25 @@
+// Unbiased volumetric path tracing with next-event estimation and multiple importance
+// sampling (power heuristic) at surface and medium vertices: the reference every
+// photon-density estimate in haze is measured against.
+#pragma once
+#include "integrators/integrator.h"
+
+namespace haze {
+
+class VolPathIntegrator final : public Integrator {
+ public:
+  explicit VolPathIntegrator(const Properties& props);
+  Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
+  std::string name() const override { return "volpath"; }
+  std::vector<std::pair<std::string, std::string>> parameters() const override;
+
+ private:
+  // Direct light at a medium or surface vertex by light sampling, MIS-weighted against
+  // phase/BSDF sampling. bsdfFrame is null at medium vertices.
+  Color sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo, const Medium* medium,
+                     const SurfaceHit* hit, Rng& rng) const;
+  int maxDepth_, rrDepth_;
+  bool hideEmitters_;
+};
+
+}  // namespace haze

@@ -1,0 +1,92 @@
+#include "io/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/error.h"
+
+namespace haze {
+namespace fs = std::filesystem;
+
+namespace {
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+float srgbEncode(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+}  // namespace
+
+void checkOutputPath(const std::string& path) {
+  std::string ext = lowerExtension(path);
+  if (ext != ".exr" && ext != ".pfm" && ext != ".hdr" && ext != ".png")
+    throw InputError(
+        fmt::format("output '{}': unsupported extension '{}' (use .exr, .pfm, .hdr or "
+                    ".png)",
+                    path, ext));
+  fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir))
+    throw InputError(fmt::format("output '{}': directory '{}' does not exist", path, dir.string()));
+}
+
+void writeImage(const std::string& path, const Image& img) {
+  checkOutputPath(path);
+  std::string ext = lowerExtension(path);
+  fs::path p(path);
+  fs::path tmp = p.parent_path() / fmt::format(".{}.tmp{}{}", p.stem().string(), int(getpid()),
+                                               p.extension().string());
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.string());
+  if (!out) throw std::runtime_error(fmt::format("cannot create a writer for '{}'", path));
+  bool ldr = ext == ".png";
+  OIIO::ImageSpec spec(img.width, img.height, 3,
+                       ldr ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  if (!out->open(tmp.string(), spec))
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, out->geterror()));
+  bool ok;
+  if (ldr) {
+    std::vector<unsigned char> data(img.pixels.size() * 3);
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        data[3 * i + size_t(c)] = (unsigned char)std::lround(srgbEncode(img.pixels[i][c]) * 255.0f);
+    ok = out->write_image(OIIO::TypeDesc::UINT8, data.data());
+  } else {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  }
+  ok = out->close() && ok;
+  if (!ok) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, out->geterror()));
+  }
+  fs::rename(tmp, p);
+}
+
+Image readImage(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(fmt::format("cannot read image '{}': {}", path, OIIO::geterror()));
+  const OIIO::ImageSpec& spec = in->spec();
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw InputError(fmt::format("cannot read image '{}': {}", path, in->geterror()));
+  img.pixels.resize(size_t(spec.width) * size_t(spec.height));
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    const float* px = &data[i * size_t(spec.nchannels)];
+    img.pixels[i] = spec.nchannels >= 3 ? Color(px[0], px[1], px[2]) : Color(px[0]);
+  }
+  return img;
+}
+
+}  // namespace haze

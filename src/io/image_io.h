@@ -1,0 +1,25 @@
+// Image files through OpenImageIO. Writes go to a temporary file in the same directory
+// that is renamed at the end, so a failed write never leaves a partial image.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/color.h"
+
+namespace haze {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<Color> pixels;  // row-major, top row first
+  Color& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+  const Color& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+// Throws InputError if the extension is not one haze writes (.exr .pfm .hdr .png) or the
+// directory does not exist. Called before rendering so bad paths fail fast.
+void checkOutputPath(const std::string& path);
+// Linear radiance to .exr/.pfm/.hdr; .png is sRGB-encoded and clamped to [0, 1].
+void writeImage(const std::string& path, const Image& img);
+Image readImage(const std::string& path);
+
+}  // namespace haze

@@ -1,0 +1,125 @@
+// <shape>: meshes from files, Mitsuba's unit shapes, analytic spheres; with what sits
+// on them (bsdf, area emitter) and the media on either side.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "io/mesh_io.h"
+#include "io/plugins.h"
+
+namespace haze::loader {
+
+namespace {
+
+// A sphere stays a sphere only under uniform scale, rotation (or mirror) and
+// translation; returns the scale factor, or a negative number if toWorld is not one.
+float similarityScale(const Transform& t) {
+  const Matrix4& m = t.matrix();
+  double col[3][3];
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) col[j][i] = m.m[i][j];
+  auto dotc = [&](int a, int b) {
+    return col[a][0] * col[b][0] + col[a][1] * col[b][1] + col[a][2] * col[b][2];
+  };
+  double s2 = dotc(0, 0);
+  if (!(s2 > 0)) return -1;
+  const double tol = 1e-4 * s2;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (std::abs(dotc(a, b) - (a == b ? s2 : 0.0)) > tol) return -1;
+  if (m.m[3][0] != 0 || m.m[3][1] != 0 || m.m[3][2] != 0 || m.m[3][3] != 1) return -1;
+  return float(std::sqrt(s2));
+}
+
+TriangleMesh loadMeshFile(const PluginSpec& s) {
+  const Properties& p = s.params.props;
+  std::string name = p.getString("filename");
+  SourceLoc at = p.locOf("filename");
+  auto path = xml::resolvePath(name, at.file);
+  if (!path)
+    throwInput(at, "mesh file '{}' not found (looked next to {} and in the working directory)",
+               name, at.file);
+  return s.type == "obj" ? loadObj(*path, at) : loadPly(*path, at);
+}
+
+}  // namespace
+
+void Builder::buildShape(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  Shape shape;
+  shape.type = s.type;
+  shape.id = s.id;
+  Transform toWorld = p.getTransform("toWorld", Transform());
+  bool flip = p.getBool("flipNormals", false);
+  if (s.type == "sphere") {
+    Vec3 center = p.getPoint("center", Vec3(0.0f));
+    float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
+    float scale = similarityScale(toWorld);
+    if (scale <= 0)
+      p.fail("toWorld", "must be a similarity (uniform scale, rotation, translation) for a "
+                        "sphere");
+    shape.kind = Shape::Kind::Sphere;
+    shape.center = toWorld.point(center);
+    shape.radius = radius * scale;
+    shape.flipNormals = flip;
+  } else {
+    TriangleMesh mesh;
+    if (s.type == "obj" || s.type == "ply") {
+      mesh = loadMeshFile(s);
+      bool faceNormals = p.getBool("faceNormals", false);
+      if (s.type == "obj") {
+        if (p.has("shapeIndex"))
+          p.fail("shapeIndex", "is not supported: haze loads every object of the file as one mesh");
+        if (p.getBool("flipTexCoords", true))
+          for (auto& uv : mesh.uvs) uv.y = 1.0f - uv.y;
+        p.ignore({"collapse"}, "haze always merges the file's objects into one mesh");
+        p.ignore({"loadMaterials"}, "materials come from the scene file");
+      } else {
+        p.ignore({"srgb"}, "vertex colours are not read");
+      }
+      p.ignore({"maxSmoothAngle"}, "normals are used as given, or smoothed over all angles");
+      if (faceNormals) mesh.normals.clear();
+      else if (mesh.normals.empty()) computeSmoothNormals(mesh);
+    } else if (s.type == "rectangle") {
+      mesh = makeRectangle();
+    } else if (s.type == "cube") {
+      mesh = makeCube();
+    } else {
+      mesh = makeDisk();
+    }
+    mesh.applyTransform(toWorld);
+    if (flip) mesh.flip();
+    std::string bad = mesh.validate();
+    if (!bad.empty()) throwInput(s.loc, "<shape type=\"{}\">: after toWorld, {}", s.type, bad);
+    shape.mesh = std::move(mesh);
+  }
+
+  for (Child* m : takeChildren(s, "medium")) {
+    const Medium* medium = m->obj->medium.get();
+    if (m->name == "interior" || m->name == "exterior") {
+      const Medium*& slot = m->name == "interior" ? shape.interior : shape.exterior;
+      if (slot) throwInput(m->loc, "the shape's {} medium is given twice", m->name);
+      slot = medium;
+    } else {
+      throwInput(m->loc, "a medium inside a shape needs name=\"interior\" or name=\"exterior\"{}",
+                 m->name.empty() ? "" : fmt::format(" (got \"{}\")", m->name));
+    }
+  }
+  if (Child* e = takeOne(s, "emitter")) {
+    if (!e->obj->areaEmitter)
+      throwInput(e->loc, "only area emitters can be nested in a shape (this is a '{}' emitter)",
+                 e->obj->type);
+    o.shapeEmitter = e->obj;
+  }
+  if (Child* b = takeOne(s, "bsdf")) {
+    shape.bsdf = b->obj->nullBsdf ? nullptr : b->obj->bsdf.get();
+  } else if (shape.isMediumTransition()) {
+    shape.bsdf = nullptr;  // an index-matched boundary between media
+  } else {
+    // As Mitsuba: a grey diffuse default, black for emitters.
+    shape.bsdf = defaultBsdf(o.shapeEmitter ? 0.0f : 0.5f);
+  }
+  o.shape = std::move(shape);
+}
+
+}  // namespace haze::loader

@@ -1,0 +1,404 @@
+#include "io/plugins.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/log.h"
+#include "scene/ior.h"
+
+namespace haze::loader {
+
+using xml::joinNames;
+using xml::suggestion;
+
+namespace {
+
+struct TypeTable {
+  std::string element;
+  std::vector<std::string> supported;
+  std::vector<std::string> unsupported;  // Mitsuba 0.6 plugins haze does not implement
+};
+
+const std::vector<TypeTable>& typeTables() {
+  static const std::vector<TypeTable> tables = {
+      {"bsdf",
+       {"diffuse", "dielectric", "thindielectric", "conductor", "plastic", "twosided", "null"},
+       {"roughdiffuse", "roughdielectric", "roughconductor", "roughplastic", "coating",
+        "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf", "blendbsdf",
+        "mask", "difftrans", "hk", "irawan"}},
+      {"shape",
+       {"obj", "ply", "rectangle", "cube", "disk", "sphere"},
+       {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"}},
+      {"medium", {"homogeneous"}, {"heterogeneous"}},
+      {"phase",
+       {"isotropic", "hg"},
+       {"rayleigh", "kkay", "microflake", "mixturephase", "sssmicroflake"}},
+      {"emitter",
+       {"point", "spot", "directional", "constant", "area"},
+       {"envmap", "sunsky", "sky", "sun", "collimated"}},
+      {"sensor",
+       {"perspective", "orthographic"},
+       {"thinlens", "telecentric", "spherical", "irradiancemeter", "radiancemeter",
+        "fluencemeter", "perspective_rdist"}},
+      {"film", {"hdrfilm", "ldrfilm"}, {"tiledhdrfilm", "mfilm"}},
+      // mitchell, catmullrom and lanczos are accepted with a warning (gaussian instead).
+      {"rfilter", {"box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos"}, {}},
+      // Every Mitsuba sampler is accepted; all but independent with a warning.
+      {"sampler", {"independent", "stratified", "ldsampler", "halton", "hammersley", "sobol"}, {}},
+  };
+  return tables;
+}
+
+const TypeTable* tableFor(const std::string& element) {
+  for (const auto& t : typeTables())
+    if (t.element == element) return &t;
+  return nullptr;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+std::string childDesc(const Child& c) {
+  if (!c.refId.empty()) return fmt::format("<ref id=\"{}\"> (a <{}>)", c.refId, c.element);
+  return fmt::format("a <{}>", c.element);
+}
+
+// An index of refraction given as a number (<float>, or a numeric <string>) or as a
+// material name from Mitsuba's table.
+float getIOR(const xml::Params& p, const std::string& name, const std::string& def) {
+  auto kind = p.kindOf(name);
+  float v;
+  if (kind && (*kind == Properties::Kind::Float || *kind == Properties::Kind::Integer)) {
+    v = p.props.getFloat(name);
+  } else {
+    std::string s = p.props.getString(name, def);
+    if (auto named = lookupNamedIOR(s)) {
+      v = *named;
+    } else {
+      char* end = nullptr;
+      double d = std::strtod(s.c_str(), &end);
+      if (s.empty() || end != s.c_str() + s.size())
+        p.props.fail(name, fmt::format("is \"{}\": neither a number nor a known material{}; "
+                                       "known: {}",
+                                       s, suggestion(s, namedIORList()),
+                                       joinNames(namedIORList())));
+      if (!std::isfinite(d)) p.props.fail(name, "must be a finite number");
+      v = float(d);
+    }
+  }
+  if (!(v > 0)) p.props.fail(name, fmt::format("is {}: an index of refraction must be positive", v));
+  return v;
+}
+
+struct ConductorData {
+  const char* name;
+  Color eta, k;
+};
+
+const std::vector<ConductorData>& conductors() {
+  // Mitsuba's spectral data for these metals, reduced to linear sRGB.
+  static const std::vector<ConductorData> table = {
+      {"Cu", {0.200438f, 0.924033f, 1.10221f}, {3.91295f, 2.45285f, 2.14219f}},
+      {"Ag", {0.155265f, 0.116723f, 0.138342f}, {4.82835f, 3.12225f, 2.14696f}},
+      {"Au", {0.143119f, 0.374957f, 1.44248f}, {3.98316f, 2.38572f, 1.60322f}},
+      {"Al", {1.65746f, 0.880369f, 0.521229f}, {9.22387f, 6.26952f, 4.837f}},
+      {"Cr", {4.36968f, 2.9167f, 1.6547f}, {5.20643f, 4.23136f, 3.75495f}},
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& pluginElements() {
+  static const std::vector<std::string> names = {"bsdf",   "shape",   "medium",  "phase",
+                                                 "emitter", "sensor", "film",    "rfilter",
+                                                 "sampler", "integrator", "texture"};
+  return names;
+}
+
+void checkPluginType(const std::string& element, const std::string& type, const SourceLoc& loc) {
+  const TypeTable* t = tableFor(element);
+  if (!t) return;  // integrator: any type, checked by the integrator layer
+  if (contains(t->supported, type)) return;
+  if (element == "medium" && type == "heterogeneous")
+    throwInput(loc, "heterogeneous media are not supported yet");
+  if (contains(t->unsupported, type))
+    throwInput(loc, "unsupported {} type '{}'; supported: {}", element, type,
+               joinNames(t->supported));
+  throwInput(loc, "unknown {} type '{}'{}; supported: {}", element, type,
+             suggestion(type, t->supported), joinNames(t->supported));
+}
+
+std::vector<Child*> takeChildren(PluginSpec& s, const std::string& element) {
+  std::vector<Child*> out;
+  for (auto& c : s.children)
+    if (c.element == element) {
+      c.used = true;
+      out.push_back(&c);
+    }
+  return out;
+}
+
+Child* takeOne(PluginSpec& s, const std::string& element) {
+  std::vector<Child*> cs = takeChildren(s, element);
+  if (cs.size() > 1)
+    throwInput(cs[1]->loc, "<{} type=\"{}\"> has more than one <{}> (the first is at line {})",
+               s.element, s.type, element, cs[0]->loc.line);
+  return cs.empty() ? nullptr : cs[0];
+}
+
+Color getColorInRange(const Properties& p, const std::string& name, const Color& def, float lo,
+                      float hi) {
+  Color c = p.getColor(name, def);
+  if (c.minValue() < lo || c.maxValue() > hi)
+    p.fail(name, fmt::format("is ({}, {}, {}): every channel must be in [{}, {}]", c.r, c.g, c.b,
+                             lo, hi));
+  return c;
+}
+
+std::shared_ptr<Object> Builder::build(PluginSpec& s) {
+  auto o = std::make_shared<Object>();
+  o->element = s.element;
+  o->type = s.type;
+  o->id = s.id;
+  o->loc = s.loc;
+  const std::string& e = s.element;
+  if (e == "bsdf") buildBsdf(s, *o);
+  else if (e == "medium") buildMedium(s, *o);
+  else if (e == "phase") buildPhase(s, *o);
+  else if (e == "shape") buildShape(s, *o);
+  else if (e == "emitter") buildEmitter(s, *o);
+  else if (e == "sensor") buildSensor(s, *o);
+  else if (e == "film") buildFilm(s, *o);
+  else if (e == "rfilter") buildRFilter(s, *o);
+  else if (e == "sampler") buildSampler(s, *o);
+  else if (e == "integrator") o->integrator = s.params.props;  // names checked by the integrator
+  else throwInput(s.loc, "<{}> is not supported", e);
+  if (e != "integrator") s.params.props.checkAllUsed();
+  for (const auto& c : s.children)
+    if (!c.used)
+      throwInput(c.loc, "<{} type=\"{}\"> cannot contain {}", s.element, s.type, childDesc(c));
+  return o;
+}
+
+void Builder::buildBsdf(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  std::shared_ptr<BSDF> b;
+  if (s.type == "diffuse") {
+    b = std::make_shared<DiffuseBSDF>(getColorInRange(p, "reflectance", Color(0.5f), 0, 1));
+  } else if (s.type == "dielectric" || s.type == "thindielectric") {
+    float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
+    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
+    Color t = p.getNonNegativeColor("specularTransmittance", Color(1.0f));
+    if (s.type == "dielectric") b = std::make_shared<DielectricBSDF>(eta, r, t);
+    else b = std::make_shared<ThinDielectricBSDF>(eta, r, t);
+  } else if (s.type == "conductor") {
+    std::string material = p.getString("material", "Cu");
+    Color eta, k;
+    bool mirror = false;
+    std::string lower = material;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower == "none") {
+      mirror = true;
+      eta = Color(0.0f);
+      k = Color(1.0f);
+    } else {
+      const ConductorData* found = nullptr;
+      std::vector<std::string> names = {"none"};
+      for (const auto& c : conductors()) {
+        names.emplace_back(c.name);
+        std::string cn = c.name;
+        std::transform(cn.begin(), cn.end(), cn.begin(),
+                       [](unsigned char ch) { return char(std::tolower(ch)); });
+        if (cn == lower) found = &c;
+      }
+      if (!found)
+        p.fail("material", fmt::format("is \"{}\": not a conductor haze knows{}; known: {} (or "
+                                       "give eta and k)",
+                                       material, suggestion(material, names), joinNames(names)));
+      eta = found->eta;
+      k = found->k;
+    }
+    float extEta = getIOR(s.params, "extEta", "air");
+    if (p.has("eta") || p.has("k")) mirror = false;
+    eta = p.getNonNegativeColor("eta", eta) / extEta;
+    k = p.getNonNegativeColor("k", k) / extEta;
+    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
+    b = std::make_shared<ConductorBSDF>(eta, k, r, mirror);
+  } else if (s.type == "plastic") {
+    float eta = getIOR(s.params, "intIOR", "polypropylene") / getIOR(s.params, "extIOR", "air");
+    Color d = getColorInRange(p, "diffuseReflectance", Color(0.5f), 0, 1);
+    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
+    bool nonlinear = p.getBool("nonlinear", false);
+    b = std::make_shared<PlasticBSDF>(eta, d, r, nonlinear);
+  } else if (s.type == "twosided") {
+    std::vector<Child*> inner = takeChildren(s, "bsdf");
+    if (inner.size() != 1)
+      throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
+                 "<bsdf type=\"twosided\"> wraps exactly one bsdf (found {})", inner.size());
+    if (inner[0]->obj->nullBsdf)
+      throwInput(inner[0]->loc, "<bsdf type=\"twosided\"> cannot wrap a null bsdf");
+    b = std::make_shared<TwoSidedBSDF>(inner[0]->obj->bsdf);
+  } else if (s.type == "null") {
+    o.nullBsdf = true;
+    return;
+  }
+  b->id = s.id;
+  o.bsdf = b;
+  scene_.bsdfs.push_back(b);
+}
+
+void Builder::buildPhase(PluginSpec& s, Object& o) {
+  if (s.type == "isotropic") {
+    o.phase = std::make_shared<IsotropicPhase>();
+  } else {
+    float g = s.params.props.getFloatInRange("g", 0.0f, -1.0f, 1.0f, true, true);
+    o.phase = std::make_shared<HenyeyGreenstein>(g);
+  }
+}
+
+void Builder::buildMedium(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  if (p.has("material"))
+    p.fail("material", "names a medium material: named medium materials are not supported; "
+                       "give sigmaS/sigmaA");
+  bool hs = p.has("sigmaS"), ha = p.has("sigmaA"), ht = p.has("sigmaT"), hal = p.has("albedo");
+  if ((hs || ha) && (ht || hal)) {
+    std::string second = ht ? "sigmaT" : "albedo";
+    p.fail(second, fmt::format("cannot be mixed with {}: give sigmaS and sigmaA, or sigmaT and "
+                               "albedo",
+                               hs ? "sigmaS" : "sigmaA"));
+  }
+  Color sigmaS, sigmaA;
+  if (hs && ha) {
+    sigmaS = p.getNonNegativeColor("sigmaS", Color(0.0f));
+    sigmaA = p.getNonNegativeColor("sigmaA", Color(0.0f));
+  } else if (ht && hal) {
+    Color sigmaT = p.getNonNegativeColor("sigmaT", Color(0.0f));
+    Color albedo = getColorInRange(p, "albedo", Color(0.0f), 0, 1);
+    sigmaS = sigmaT * albedo;
+    sigmaA = sigmaT * (Color(1.0f) - albedo);
+  } else {
+    throwInput(s.loc, "<medium type=\"homogeneous\"> needs sigmaS and sigmaA, or sigmaT and albedo");
+  }
+  float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
+  auto m = std::make_shared<HomogeneousMedium>(sigmaA * scale, sigmaS * scale);
+  if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
+  m->id = s.id;
+  o.medium = m;
+  scene_.media.push_back(m);
+}
+
+void Builder::buildEmitter(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  p.declare("samplingWeight");  // Mitsuba's light selection weight: haze picks by power
+  std::shared_ptr<Light> light;
+  if (s.type == "point") {
+    if (p.has("position") && p.has("toWorld"))
+      p.fail("position", "and 'toWorld' cannot both be given");
+    Vec3 pos = p.getTransform("toWorld", Transform()).point({0, 0, 0});
+    pos = p.getPoint("position", pos);
+    light = std::make_shared<PointLight>(pos, p.getNonNegativeColor("intensity", Color(1.0f)));
+  } else if (s.type == "spot") {
+    Transform toWorld = p.getTransform("toWorld", Transform());
+    Color intensity = p.getNonNegativeColor("intensity", Color(1.0f));
+    float cutoff = p.getFloatInRange("cutoffAngle", 20.0f, 0.0f, 90.0f, true, false);
+    float beam = p.getFloatInRange("beamWidth", cutoff * 0.75f, 0.0f, cutoff, true, false);
+    light = std::make_shared<SpotLight>(toWorld, intensity, cutoff, beam);
+  } else if (s.type == "directional") {
+    if (p.has("direction") && p.has("toWorld"))
+      p.fail("direction", "and 'toWorld' cannot both be given");
+    Vec3 d = p.getTransform("toWorld", Transform()).vector({0, 0, 1});
+    d = p.getVector("direction", d);
+    if (!(length(d) > 0)) p.fail(p.has("direction") ? "direction" : "toWorld", "gives a zero direction");
+    light = std::make_shared<DirectionalLight>(d, p.getNonNegativeColor("irradiance", Color(1.0f)));
+  } else if (s.type == "constant") {
+    light = std::make_shared<ConstantEnvironment>(p.getNonNegativeColor("radiance", Color(1.0f)));
+  } else {  // area
+    if (!p.has("radiance")) p.fail("radiance", "is required");
+    o.areaEmitter = true;
+    o.radiance = p.getNonNegativeColor("radiance", Color(0.0f));
+  }
+  if (Child* m = takeOne(s, "medium")) {
+    if (o.areaEmitter)
+      throwInput(m->loc, "an area emitter sits in its shape's exterior medium; give the "
+                         "medium to the shape (<ref name=\"exterior\" .../>)");
+    light->medium = m->obj->medium.get();
+  }
+  if (light) {
+    light->id = s.id;
+    o.light = light;
+  }
+}
+
+void Builder::addToScene(const std::shared_ptr<Object>& o) {
+  const std::string& e = o->element;
+  if (e == "shape") {
+    size_t index = scene_.shapes.size();
+    scene_.shapes.push_back(std::move(*o->shape));
+    o->shape.reset();
+    if (o->shapeEmitter)
+      slots_.push_back({nullptr, index, o->shapeEmitter->radiance, o->shapeEmitter->id});
+  } else if (e == "emitter") {
+    if (o->areaEmitter)
+      throwInput(o->loc, "area emitters must be nested in a shape");
+    if (o->type == "constant") {
+      if (scene_.environment)
+        throwInput(o->loc, "only one environment emitter is allowed (the first is at {})",
+                   environmentLoc_.str());
+      scene_.environment = o->light.get();
+      environmentLoc_ = o->loc;
+    }
+    slots_.push_back({o->light, 0, Color(), o->id});
+  } else if (e == "sensor") {
+    if (scene_.camera)
+      throwInput(o->loc, "more than one <sensor> (the first is at {}); haze renders one",
+                 sensorLoc_.str());
+    sensorLoc_ = o->loc;
+    scene_.camera = o->camera;
+    scene_.film = o->film;
+    scene_.sampleCount = o->sampleCount;
+  } else if (e == "integrator") {
+    if (!integratorLoc_.file.empty())
+      throwInput(o->loc, "more than one <integrator> (the first is at {})", integratorLoc_.str());
+    integratorLoc_ = o->loc;
+    scene_.integrator = o->integrator;
+  } else if (e == "film" || e == "sampler") {
+    throwInput(o->loc, "<{}> belongs inside a <sensor>", e);
+  } else if (e == "rfilter") {
+    throwInput(o->loc, "<rfilter> belongs inside a <film>");
+  }
+  // bsdf, medium, phase: declared for later <ref>s; already owned by the scene.
+}
+
+void Builder::finish() {
+  for (auto& slot : slots_) {
+    if (slot.light) {
+      scene_.lights.push_back(slot.light);
+      continue;
+    }
+    Shape& shape = scene_.shapes[slot.shapeIndex];
+    auto l = std::make_shared<AreaLight>(&shape, slot.radiance);
+    l->id = slot.id;
+    l->medium = shape.exterior;
+    shape.areaLight = l.get();
+    scene_.lights.push_back(l);
+  }
+  slots_.clear();
+}
+
+const BSDF* Builder::defaultBsdf(float reflectance) {
+  auto& slot = reflectance > 0 ? defaultGrey_ : defaultBlack_;
+  if (!slot) {
+    slot = std::make_shared<DiffuseBSDF>(Color(reflectance));
+    scene_.bsdfs.push_back(slot);
+  }
+  return slot.get();
+}
+
+}  // namespace haze::loader

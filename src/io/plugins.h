@@ -1,0 +1,102 @@
+// Building haze objects from parsed Mitsuba plugin elements: each <bsdf>, <shape>,
+// <medium>, <phase>, <emitter>, <sensor>, <film>, <rfilter>, <sampler> and
+// <integrator> becomes an Object, validated against Mitsuba 0.6's parameter names,
+// defaults and ranges. Internal to the scene loader.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/xml_parse.h"
+#include "scene/scene.h"
+
+namespace haze::loader {
+
+// A built plugin; which members are meaningful depends on `element`.
+struct Object {
+  std::string element, type, id;
+  SourceLoc loc;
+  std::shared_ptr<const BSDF> bsdf;  // bsdf (null when nullBsdf)
+  bool nullBsdf = false;
+  std::shared_ptr<Medium> medium;
+  std::shared_ptr<const PhaseFunction> phase;
+  std::shared_ptr<Light> light;         // emitter, except area emitters
+  bool areaEmitter = false;             // emitter type="area": waits for its shape
+  Color radiance;                       // area emitter
+  std::optional<Shape> shape;           // shape, until added to the scene
+  std::shared_ptr<Object> shapeEmitter;  // shape: its area emitter, if any
+  std::optional<Camera> camera;         // sensor
+  Film film;                            // sensor, film
+  FilmFilter filter;                    // rfilter
+  int sampleCount = 4;                  // sensor, sampler
+  Properties integrator;                // integrator
+};
+
+// A nested plugin element or a <ref>, as its parent sees it.
+struct Child {
+  std::string element;  // of the object (for a ref: of the referenced object)
+  std::string name;     // the name attribute, or ""
+  SourceLoc loc;
+  std::shared_ptr<Object> obj;
+  std::string refId;  // set for <ref>
+  bool used = false;
+};
+
+struct PluginSpec {
+  std::string element, type, id, parent;  // parent: the enclosing element ("scene", ...)
+  SourceLoc loc;
+  xml::Params params;
+  std::vector<Child> children;
+};
+
+// The plugin elements the loader knows.
+const std::vector<std::string>& pluginElements();
+// Throws for an unknown or unsupported type, before the element's contents are read.
+void checkPluginType(const std::string& element, const std::string& type, const SourceLoc& loc);
+
+// The children of `s` that are `element`s, marked used.
+std::vector<Child*> takeChildren(PluginSpec& s, const std::string& element);
+// At most one child of that element (else an error naming both lines), marked used.
+Child* takeOne(PluginSpec& s, const std::string& element);
+// A colour parameter with every channel in [lo, hi].
+Color getColorInRange(const Properties& p, const std::string& name, const Color& def, float lo,
+                      float hi);
+
+class Builder {
+ public:
+  explicit Builder(Scene& scene) : scene_(scene) {}
+  // Builds the object; every parameter and child must have been used.
+  std::shared_ptr<Object> build(PluginSpec& spec);
+  // A plugin given directly inside <scene>.
+  void addToScene(const std::shared_ptr<Object>& obj);
+  // Creates the area lights (once scene.shapes is final) and fills scene.lights.
+  void finish();
+  // No <sensor>: a perspective camera that sees the whole scene, as Mitsuba makes.
+  static Camera defaultCamera(const Bounds3& bounds, const Film& film);
+
+ private:
+  void buildBsdf(PluginSpec& s, Object& o);
+  void buildMedium(PluginSpec& s, Object& o);
+  void buildPhase(PluginSpec& s, Object& o);
+  void buildShape(PluginSpec& s, Object& o);
+  void buildEmitter(PluginSpec& s, Object& o);
+  void buildSensor(PluginSpec& s, Object& o);
+  void buildFilm(PluginSpec& s, Object& o);
+  void buildRFilter(PluginSpec& s, Object& o);
+  void buildSampler(PluginSpec& s, Object& o);
+  const BSDF* defaultBsdf(float reflectance);
+
+  struct LightSlot {
+    std::shared_ptr<Light> light;  // or, for an area light:
+    size_t shapeIndex = 0;
+    Color radiance;
+    std::string id;
+  };
+  Scene& scene_;
+  std::vector<LightSlot> slots_;
+  std::shared_ptr<const BSDF> defaultGrey_, defaultBlack_;
+  SourceLoc sensorLoc_, integratorLoc_, environmentLoc_;
+};
+
+}  // namespace haze::loader

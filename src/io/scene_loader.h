@@ -1,0 +1,19 @@
+// The Mitsuba 0.6 XML scene loader: the subset of Mitsuba's plugins that haze
+// renders, with Mitsuba's names, units and defaults (docs/scene-format.md lists it).
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include "scene/scene.h"
+
+namespace haze {
+
+// Loads a Mitsuba 0.6 XML scene. `defines` are the -D name=value pairs, which take
+// precedence over the file's <default> values for $name substitution. Throws
+// InputError ("FILE:LINE: what is wrong") on any bad input. Calls scene->finalize()
+// at the end.
+std::unique_ptr<Scene> loadScene(const std::string& path,
+                                 const std::map<std::string, std::string>& defines = {});
+
+}  // namespace haze

@@ -1,0 +1,387 @@
+#include "io/xml_parse.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace haze::xml {
+
+int File::lineOf(ptrdiff_t offset) const {
+  if (offset < 0) return 0;
+  auto it = std::upper_bound(lineStarts.begin(), lineStarts.end(), size_t(offset));
+  return int(it - lineStarts.begin());
+}
+
+std::unique_ptr<File> parseFile(const std::string& path, const SourceLoc& from) {
+  auto f = std::make_unique<File>();
+  f->path = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::string why = std::strerror(errno);
+    if (from.file.empty()) throw InputError(SourceLoc{path, 0}, "cannot open the scene file: " + why);
+    throwInput(from, "cannot open scene file '{}': {}", path, why);
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  f->text = ss.str();
+  f->lineStarts.push_back(0);
+  for (size_t i = 0; i < f->text.size(); ++i)
+    if (f->text[i] == '\n') f->lineStarts.push_back(i + 1);
+  pugi::xml_parse_result r =
+      f->doc.load_buffer(f->text.data(), f->text.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!r)
+    throw InputError(SourceLoc{path, std::max(1, f->lineOf(r.offset))},
+                     fmt::format("malformed XML: {}", r.description()));
+  return f;
+}
+
+std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(name);
+  if (p.is_absolute()) return fs::exists(p, ec) ? std::optional(name) : std::nullopt;
+  fs::path local = fs::path(fromFile).parent_path() / p;
+  if (fs::exists(local, ec)) return local.lexically_normal().string();
+  if (fs::exists(p, ec)) return name;
+  return std::nullopt;
+}
+
+void Attributes::addDefault(const std::string& name, const std::string& value) {
+  defaults_.emplace(name, value);  // the first <default> of a name wins
+}
+
+std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string near = nearestName(name, candidates);
+  return near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near);
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  return names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+void Attributes::check(const Node& n, const std::vector<std::string>& allowed) const {
+  for (const pugi::xml_attribute& a : n.node.attributes()) {
+    std::string an = a.name();
+    if (std::find(allowed.begin(), allowed.end(), an) == allowed.end())
+      throwInput(n.loc(), "unknown attribute '{}' on <{}>{}; allowed: {}", an, n.name(),
+                 suggestion(an, allowed), joinNames(allowed));
+  }
+}
+
+std::optional<std::string> Attributes::get(const Node& n, const char* name) const {
+  pugi::xml_attribute a = n.node.attribute(name);
+  if (!a) return std::nullopt;
+  return substitute(a.value(), n.loc());
+}
+
+std::string Attributes::require(const Node& n, const char* name) const {
+  auto v = get(n, name);
+  if (!v) throwInput(n.loc(), "<{}> needs a '{}' attribute", n.name(), name);
+  return *v;
+}
+
+std::string Attributes::substitute(const std::string& value, const SourceLoc& loc) const {
+  auto isStart = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  auto isPart = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::string out;
+  for (size_t i = 0; i < value.size(); ++i) {
+    if (value[i] != '$' || i + 1 >= value.size() || !isStart(value[i + 1])) {
+      out += value[i];
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < value.size() && isPart(value[j])) ++j;
+    std::string key = value.substr(i + 1, j - i - 1);
+    auto d = defines_.find(key);
+    auto f = defaults_.find(key);
+    if (d != defines_.end()) {
+      out += d->second;
+    } else if (f != defaults_.end()) {
+      out += f->second;
+    } else {
+      throwInput(loc,
+                 "undefined parameter ${} (give it with -D {}=VALUE or <default name=\"{}\" "
+                 "value=\"...\"/>)",
+                 key, key, key);
+    }
+    i = j - 1;
+  }
+  return out;
+}
+
+namespace {
+std::string trim(const std::string& s) {
+  size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+}  // namespace
+
+double parseNumber(const std::string& text, const SourceLoc& loc, const std::string& what) {
+  std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size())
+    throwInput(loc, "{}: '{}' is not a number", what, text);
+  if (!std::isfinite(v) || std::abs(v) > 3.4028234e38)
+    throwInput(loc, "{}: '{}' is not a finite number", what, text);
+  return v;
+}
+
+long long parseInteger(const std::string& text, const SourceLoc& loc, const std::string& what) {
+  std::string t = trim(text);
+  char* end = nullptr;
+  errno = 0;
+  long long v = std::strtoll(t.c_str(), &end, 10);
+  if (t.empty() || end != t.c_str() + t.size())
+    throwInput(loc, "{}: '{}' is not an integer", what, text);
+  if (errno == ERANGE) throwInput(loc, "{}: '{}' is out of range", what, text);
+  return v;
+}
+
+std::vector<double> parseNumberList(const std::string& text, const SourceLoc& loc,
+                                    const std::string& what) {
+  std::vector<double> out;
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::strchr(", \t\r\n", text[i])) ++i;
+    size_t b = i;
+    while (i < text.size() && !std::strchr(", \t\r\n", text[i])) ++i;
+    if (i > b) out.push_back(parseNumber(text.substr(b, i - b), loc, what));
+  }
+  return out;
+}
+
+Vec3 parseVec3(const std::string& text, const SourceLoc& loc, const std::string& what) {
+  std::vector<double> v = parseNumberList(text, loc, what);
+  if (v.size() != 3) throwInput(loc, "{}: expected three numbers \"x, y, z\", got '{}'", what, text);
+  return {float(v[0]), float(v[1]), float(v[2])};
+}
+
+bool isPropertyElement(const std::string& e) {
+  static const char* names[] = {"integer", "float",  "boolean", "string",    "rgb",      "srgb",
+                                "spectrum", "point", "vector",  "transform", "blackbody",
+                                "animation"};
+  for (const char* n : names)
+    if (e == n) return true;
+  return false;
+}
+
+namespace {
+
+void noChildren(const Node& n) {
+  for (pugi::xml_node c : n.node.children()) {
+    Node cn{n.file, c};
+    if (c.type() == pugi::node_element)
+      throwInput(cn.loc(), "<{}> cannot contain <{}>", n.name(), c.name());
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
+      throwInput(n.loc(), "<{}> cannot contain text", n.name());
+  }
+}
+
+std::string describe(const Node& n, const std::string& name) {
+  return fmt::format("<{} name=\"{}\">", n.name(), name);
+}
+
+Color colorFromList(const std::vector<double>& v, const Node& n, const std::string& what,
+                    const std::string& text) {
+  if (v.size() == 1) return Color(float(v[0]));
+  if (v.size() == 3) return Color(float(v[0]), float(v[1]), float(v[2]));
+  throwInput(n.loc(), "{}: expected one value or three \"r, g, b\", got '{}'", what, text);
+}
+
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+void checkIntent(const Attributes& attrs, const Node& n) {
+  auto intent = attrs.get(n, "intent");
+  if (intent && *intent != "reflectance" && *intent != "illuminant")
+    throwInput(n.loc(), "<{}>: intent must be \"reflectance\" or \"illuminant\", got '{}'",
+               n.name(), *intent);
+}
+
+// x, y, z attributes (missing ones = def) or value="x, y, z"; at least one of them.
+Vec3 readXYZ(const Attributes& attrs, const Node& n, float def, bool allowValue) {
+  auto value = allowValue ? attrs.get(n, "value") : std::nullopt;
+  auto x = attrs.get(n, "x"), y = attrs.get(n, "y"), z = attrs.get(n, "z");
+  if (value) {
+    if (x || y || z) throwInput(n.loc(), "<{}>: give either value or x, y, z, not both", n.name());
+    return parseVec3(*value, n.loc(), fmt::format("<{}> value", n.name()));
+  }
+  auto one = [&](const std::optional<std::string>& s, const char* axis) {
+    return s ? float(parseNumber(*s, n.loc(), fmt::format("<{}> {}", n.name(), axis))) : def;
+  };
+  return {one(x, "x"), one(y, "y"), one(z, "z")};
+}
+
+Transform readLookAt(const Attributes& attrs, const Node& n) {
+  attrs.check(n, {"origin", "target", "up"});
+  Vec3 o = parseVec3(attrs.require(n, "origin"), n.loc(), "<lookat> origin");
+  Vec3 t = parseVec3(attrs.require(n, "target"), n.loc(), "<lookat> target");
+  Vec3 dir = t - o;
+  float scale = std::max({1.0f, length(o), length(t)});
+  if (!(length(dir) > 1e-6f * scale))
+    throwInput(n.loc(), "<lookat>: origin and target are the same point ({}, {}, {})", o.x, o.y,
+               o.z);
+  dir = normalize(dir);
+  Vec3 up;
+  if (auto u = attrs.get(n, "up")) {
+    up = parseVec3(*u, n.loc(), "<lookat> up");
+    if (!(length(up) > 0)) throwInput(n.loc(), "<lookat>: up is the zero vector");
+    if (!(length(cross(normalize(up), dir)) > 1e-5f))
+      throwInput(n.loc(), "<lookat>: up ({}, {}, {}) is parallel to the view direction", up.x,
+                 up.y, up.z);
+  } else {
+    up = Frame(dir).t;  // no up given: any direction perpendicular to the view
+  }
+  return Transform::lookAt(o, t, up);
+}
+
+Transform readTransform(const Attributes& attrs, const Node& n) {
+  Transform result;
+  for (pugi::xml_node c : n.node.children()) {
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
+      throwInput(n.loc(), "<transform> cannot contain text");
+    if (c.type() != pugi::node_element) continue;
+    Node op{n.file, c};
+    std::string e = op.name();
+    Transform t;
+    if (e == "translate") {
+      attrs.check(op, {"x", "y", "z", "value"});
+      t = Transform::translate(readXYZ(attrs, op, 0.0f, true));
+    } else if (e == "scale") {
+      attrs.check(op, {"x", "y", "z", "value"});
+      auto value = attrs.get(op, "value");
+      Vec3 s;
+      if (value && !(attrs.get(op, "x") || attrs.get(op, "y") || attrs.get(op, "z"))) {
+        std::vector<double> v = parseNumberList(*value, op.loc(), "<scale> value");
+        if (v.size() == 1) s = Vec3(float(v[0]));
+        else if (v.size() == 3) s = Vec3(float(v[0]), float(v[1]), float(v[2]));
+        else throwInput(op.loc(), "<scale> value: expected one or three numbers, got '{}'", *value);
+      } else {
+        s = readXYZ(attrs, op, 1.0f, true);
+      }
+      t = Transform::scale(s);
+    } else if (e == "rotate") {
+      attrs.check(op, {"x", "y", "z", "value", "angle"});
+      Vec3 axis = readXYZ(attrs, op, 0.0f, true);
+      float angle = float(parseNumber(attrs.require(op, "angle"), op.loc(), "<rotate> angle"));
+      if (!(length(axis) > 0)) throwInput(op.loc(), "<rotate>: the axis is the zero vector");
+      t = Transform::rotate(axis, angle);
+    } else if (e == "lookat") {
+      t = readLookAt(attrs, op);
+    } else if (e == "matrix") {
+      attrs.check(op, {"value"});
+      std::string text = attrs.require(op, "value");
+      std::vector<double> v = parseNumberList(text, op.loc(), "<matrix> value");
+      if (v.size() != 16)
+        throwInput(op.loc(), "<matrix>: expected 16 numbers (row-major 4x4), got {}", v.size());
+      Matrix4 m;
+      for (int i = 0; i < 16; ++i) m.m[i / 4][i % 4] = v[i];
+      t = Transform(m);
+    } else {
+      std::vector<std::string> ops = {"translate", "rotate", "scale", "lookat", "matrix"};
+      throwInput(op.loc(), "unknown element <{}> in <transform>{}; allowed: {}", e,
+                 suggestion(e, ops), joinNames(ops));
+    }
+    noChildren(op);
+    result = t * result;  // each later operation applies after the earlier ones
+  }
+  if (!result.isValid())
+    throwInput(n.loc(), "<transform>: the transform is singular or not finite");
+  return result;
+}
+
+}  // namespace
+
+void readProperty(const Attributes& attrs, const Node& n, Params& params) {
+  using K = Properties::Kind;
+  std::string e = n.name();
+  if (e == "blackbody") throwInput(n.loc(), "<blackbody> spectra are not supported; give rgb values");
+  if (e == "animation") throwInput(n.loc(), "animated transforms are not supported");
+  std::string name = attrs.require(n, "name");
+  if (name.empty()) throwInput(n.loc(), "<{}>: the name is empty", e);
+  std::string what = describe(n, name);
+  K kind;
+  Properties::Value value;
+  if (e == "integer" || e == "float" || e == "boolean" || e == "string") {
+    attrs.check(n, {"name", "value"});
+    std::string v = attrs.require(n, "value");
+    if (e == "integer") {
+      kind = K::Integer;
+      value = parseInteger(v, n.loc(), what);
+    } else if (e == "float") {
+      kind = K::Float;
+      value = parseNumber(v, n.loc(), what);
+    } else if (e == "boolean") {
+      std::string lower = v;
+      std::transform(lower.begin(), lower.end(), lower.begin(),
+                     [](unsigned char c) { return char(std::tolower(c)); });
+      if (lower != "true" && lower != "false")
+        throwInput(n.loc(), "{}: '{}' is not a boolean (true or false)", what, v);
+      kind = K::Boolean;
+      value = lower == "true";
+    } else {
+      kind = K::String;
+      value = v;
+    }
+    noChildren(n);
+  } else if (e == "rgb" || e == "srgb") {
+    attrs.check(n, {"name", "value", "intent"});
+    checkIntent(attrs, n);
+    std::string v = attrs.require(n, "value");
+    Color c;
+    std::string t = trim(v);
+    if (e == "srgb" && !t.empty() && t[0] == '#') {
+      unsigned int rgb = 0;
+      char* end = nullptr;
+      rgb = unsigned(std::strtoul(t.c_str() + 1, &end, 16));
+      if (t.size() != 7 || end != t.c_str() + t.size())
+        throwInput(n.loc(), "{}: '{}' is not a colour \"#rrggbb\"", what, v);
+      c = Color(float((rgb >> 16) & 255) / 255.0f, float((rgb >> 8) & 255) / 255.0f,
+                float(rgb & 255) / 255.0f);
+    } else {
+      c = colorFromList(parseNumberList(v, n.loc(), what), n, what, v);
+    }
+    if (e == "srgb") c = Color(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b));
+    kind = K::Color;
+    value = c;
+    noChildren(n);
+  } else if (e == "spectrum") {
+    attrs.check(n, {"name", "value", "intent", "filename"});
+    checkIntent(attrs, n);
+    if (attrs.get(n, "filename"))
+      throwInput(n.loc(), "{}: spectrum files are not supported; give rgb values", what);
+    std::string v = attrs.require(n, "value");
+    if (v.find(':') != std::string::npos)
+      throwInput(n.loc(),
+                 "{}: wavelength:value spectra are not supported; give one value or \"r, g, b\"",
+                 what);
+    kind = K::Color;
+    value = colorFromList(parseNumberList(v, n.loc(), what), n, what, v);
+    noChildren(n);
+  } else if (e == "point" || e == "vector") {
+    attrs.check(n, {"name", "value", "x", "y", "z"});
+    kind = e == "point" ? K::Point : K::Vector;
+    value = readXYZ(attrs, n, 0.0f, true);
+    noChildren(n);
+  } else if (e == "transform") {
+    attrs.check(n, {"name"});
+    kind = K::Transform;
+    value = readTransform(attrs, n);
+  } else {
+    throwInput(n.loc(), "<{}> is not a property element", e);
+  }
+  params.props.set(name, kind, std::move(value), n.loc());
+  params.kinds[name] = kind;
+}
+
+}  // namespace haze::xml

@@ -1,0 +1,268 @@
+// The `haze` command line as a user meets it: bad input gives one line naming the file
+// and line and exit status 2 with no image written; good runs are deterministic across
+// thread counts, honour --time, and stop cleanly on SIGINT.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "io/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string err, out;
+};
+
+fs::path tempDir() {
+  static fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("haze_cli_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  fs::path errFile = tempDir() / "stderr.txt", outFile = tempDir() / "stdout.txt";
+  std::string cmd =
+      std::string(HAZE_BINARY) + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
+  int rc = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.err = slurp(errFile);
+  r.out = slurp(outFile);
+  return r;
+}
+
+fs::path writeScene(const std::string& name, const std::string& body) {
+  fs::path p = tempDir() / name;
+  std::ofstream(p) << body;
+  return p;
+}
+
+const char* kGoodScene = R"(<scene version="0.6.0">
+  <medium type="homogeneous" id="fog">
+    <rgb name="sigmaS" value="0.3, 0.25, 0.2"/>
+    <rgb name="sigmaA" value="0.05"/>
+  </medium>
+  <sensor type="perspective">
+    <float name="fov" value="45"/>
+    <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <ref id="fog"/>
+    <sampler type="independent"><integer name="sampleCount" value="4"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="16"/></film>
+  </sensor>
+  <emitter type="point">
+    <point name="position" x="0.5" y="0.5" z="0"/>
+    <rgb name="intensity" value="3"/>
+    <ref id="fog"/>
+  </emitter>
+  <shape type="rectangle">
+    <transform name="toWorld"><rotate x="1" angle="-90"/><translate y="-1"/></transform>
+    <bsdf type="diffuse"/>
+  </shape>
+</scene>
+)";
+
+}  // namespace
+
+// Each case: a scene body with one defect, the line it is on, and a word the message
+// must contain.
+struct BadCase {
+  const char* name;
+  const char* body;
+  int line;
+  const char* mentions;
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoWithFileAndLineAndWritesNoImage) {
+  const BadCase& c = GetParam();
+  fs::path scene = writeScene(std::string(c.name) + ".xml", c.body);
+  fs::path out = tempDir() / (std::string(c.name) + ".exr");
+  fs::remove(out);
+  Result r = run("render " + scene.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  std::string prefix = scene.string() + ":" + std::to_string(c.line) + ":";
+  EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << "stderr: " << r.err << "expected prefix " << prefix;
+  EXPECT_NE(r.err.find(c.mentions), std::string::npos) << r.err;
+  // One line (warnings aside).
+  size_t lines = 0;
+  for (char ch : r.err) lines += ch == '\n';
+  EXPECT_EQ(lines, 1u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(tempDir()))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, BadInput,
+    ::testing::Values(
+        BadCase{"malformed", "<scene version=\"0.6.0\">\n<shape type=\"cube\">\n</scene>\n", 3,
+                "XML"},
+        BadCase{"unknown_element", "<scene version=\"0.6.0\">\n<shaep type=\"cube\"/>\n</scene>\n",
+                2, "shaep"},
+        BadCase{"unknown_type", "<scene version=\"0.6.0\">\n<shape type=\"cubee\"/>\n</scene>\n", 2,
+                "cube"},
+        BadCase{"unknown_param",
+                "<scene version=\"0.6.0\">\n<bsdf type=\"diffuse\">\n<rgb name=\"reflectanse\" "
+                "value=\"0.5\"/>\n</bsdf>\n</scene>\n",
+                3, "reflectance"},
+        BadCase{"negative_sigma",
+                "<scene version=\"0.6.0\">\n<medium type=\"homogeneous\">\n<rgb name=\"sigmaS\" "
+                "value=\"-1\"/>\n<rgb name=\"sigmaA\" value=\"0.1\"/>\n</medium>\n</scene>\n",
+                3, "sigmaS"},
+        BadCase{"nan_radiance",
+                "<scene version=\"0.6.0\">\n<shape type=\"rectangle\">\n<emitter "
+                "type=\"area\">\n<rgb name=\"radiance\" value=\"nan\"/>\n</emitter>\n</shape>\n"
+                "</scene>\n",
+                4, "radiance"},
+        BadCase{"bad_fov",
+                "<scene version=\"0.6.0\">\n<sensor type=\"perspective\">\n<float name=\"fov\" "
+                "value=\"180\"/>\n</sensor>\n</scene>\n",
+                3, "fov"},
+        BadCase{"bad_ior",
+                "<scene version=\"0.6.0\">\n<bsdf type=\"dielectric\">\n<float name=\"intIOR\" "
+                "value=\"-1.5\"/>\n</bsdf>\n</scene>\n",
+                3, "intIOR"},
+        BadCase{"unknown_ref",
+                "<scene version=\"0.6.0\">\n<shape type=\"cube\">\n<ref id=\"nothere\"/>\n"
+                "</shape>\n</scene>\n",
+                3, "nothere"},
+        BadCase{"undefined_var",
+                "<scene version=\"0.6.0\">\n<sensor type=\"perspective\">\n<float name=\"fov\" "
+                "value=\"$myfov\"/>\n</sensor>\n</scene>\n",
+                3, "myfov"},
+        BadCase{"zero_film",
+                "<scene version=\"0.6.0\">\n<sensor type=\"perspective\">\n<film "
+                "type=\"hdrfilm\">\n<integer name=\"width\" value=\"0\"/>\n</film>\n</sensor>\n"
+                "</scene>\n",
+                4, "width"},
+        BadCase{"missing_mesh",
+                "<scene version=\"0.6.0\">\n<shape type=\"obj\">\n<string name=\"filename\" "
+                "value=\"does_not_exist.obj\"/>\n</shape>\n</scene>\n",
+                3, "does_not_exist.obj"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, BadOutputPathsExitTwo) {
+  fs::path scene = writeScene("good_out.xml", kGoodScene);
+  Result r = run("render " + scene.string() + " -o " + (tempDir() / "x.jpgg").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("extension"), std::string::npos) << r.err;
+  r = run("render " + scene.string() + " -o " + (tempDir() / "no_such_dir" / "x.exr").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  r = run("render " + scene.string() + " -o " + (tempDir() / "x.exr").string() + " --spp 0");
+  EXPECT_EQ(r.status, 2);
+  r = run("render " + scene.string() + " --bogus-flag -o x.exr");
+  EXPECT_EQ(r.status, 2);
+  r = run("render " + scene.string() + " -o x.exr -D novalue");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("name=value"), std::string::npos) << r.err;
+  r = run("render " + (tempDir() / "missing.xml").string() + " -o x.exr");
+  EXPECT_EQ(r.status, 2);
+  r = run("render " + scene.string() + " -o x.exr --integrator volpathh");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("volpath"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SameImageForAnyThreadCount) {
+  fs::path scene = writeScene("det.xml", kGoodScene);
+  fs::path a = tempDir() / "det1.exr", b = tempDir() / "det2.exr";
+  ASSERT_EQ(
+      run("render " + scene.string() + " -o " + a.string() + " --threads 1 --seed 3 -q").status, 0);
+  ASSERT_EQ(
+      run("render " + scene.string() + " -o " + b.string() + " --threads 2 --seed 3 -q").status, 0);
+  haze::Image ia = haze::readImage(a.string()), ib = haze::readImage(b.string());
+  ASSERT_EQ(ia.pixels.size(), size_t(24 * 16));
+  ASSERT_EQ(ia.pixels.size(), ib.pixels.size());
+  double total = 0;
+  for (size_t i = 0; i < ia.pixels.size(); ++i) {
+    EXPECT_EQ(ia.pixels[i], ib.pixels[i]) << "pixel " << i;
+    total += ia.pixels[i].average();
+  }
+  EXPECT_GT(total, 0.0);
+}
+
+TEST(Cli, StatsJsonAndTimeBudget) {
+  fs::path scene = writeScene("timed.xml", kGoodScene);
+  fs::path out = tempDir() / "timed.exr", stats = tempDir() / "timed.json";
+  Result r = run("render " + scene.string() + " -o " + out.string() + " --time 1 --stats " +
+                 stats.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  std::string js = slurp(stats);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"render_seconds\": ([0-9.e+-]+)")));
+  double secs = std::stod(m[1]);
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"passes\": ([0-9]+)")));
+  int passes = std::stoi(m[1]);
+  EXPECT_GT(passes, 1);
+  // Accurate to a pass: never more than one pass past the budget.
+  EXPECT_LE(secs, 1.0 + 2.0 * secs / passes + 0.05) << js;
+  EXPECT_GE(secs, 1.0 - 2.0 * secs / passes - 0.05) << js;
+  EXPECT_NE(r.err.find("passes"), std::string::npos) << "summary missing: " << r.err;
+}
+
+TEST(Cli, SigintWritesTheFinishedPasses) {
+  fs::path scene = writeScene("sigint.xml", kGoodScene);
+  fs::path out = tempDir() / "sigint.exr", stats = tempDir() / "sigint.json";
+  fs::remove(out);
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::string o = out.string(), s = stats.string(), sc = scene.string();
+    execl(HAZE_BINARY, HAZE_BINARY, "render", sc.c_str(), "-o", o.c_str(), "--time", "60",
+          "--stats", s.c_str(), "-q", (char*)nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  int status = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  waitpid(pid, &status, 0);
+  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_LT(waited, 10.0);
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(slurp(stats).find("\"interrupted\": true"), std::string::npos);
+}
+
+TEST(Cli, InfoListsWhatTheSceneSays) {
+  fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
+  Result r = run("info " + scene.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The file has 7 walls/boxes, 1 light shape and the smoke volume; one area emitter;
+  // one medium with sigmaS 0.42, 0.40, 0.37; a 320x320 film at 64 spp.
+  EXPECT_NE(r.out.find("shapes: 9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("emitters: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("media: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'smoke'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sigmaS=(0.42, 0.4, 0.37)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("320x320"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("64 samples per pixel"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("maxDepth = -1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("radiance=(17, 12, 4)"), std::string::npos) << r.out;
+}

@@ -1,0 +1,278 @@
+// The reference path tracer against closed forms (issue 2): white furnace, slab
+// transmittance, the air-light integral, and single scattering in a lit cube.
+#include "integrators/volpath.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "integrators/render.h"
+#include "render_util.h"
+#include "scene_builders.h"
+
+namespace haze {
+namespace {
+
+using test::addMedium;
+using test::addMediumBox;
+using test::emptyScene;
+
+std::unique_ptr<Integrator> volpath(int maxDepth = -1) {
+  Properties p("integrator", "volpath", {});
+  p.set("maxDepth", Properties::Kind::Integer, (long long)maxDepth, {});
+  return std::make_unique<VolPathIntegrator>(p);
+}
+
+// Every pixel within kPixelSigma standard errors (a bound that a correct estimator
+// exceeds with probability ~1e-7 per pixel-channel), and the image mean within 4.
+constexpr float kPixelSigma = 5.5f;
+
+void expectImageEquals(const test::StatImage& img, const std::function<Color(int, int)>& expected,
+                       float relFloor = 1e-4f) {
+  double sumDiff[3] = {0, 0, 0}, sumVar[3] = {0, 0, 0};
+  int bad = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto& p = img.at(x, y);
+      Color e = expected(x, y);
+      for (int c = 0; c < 3; ++c) {
+        float tol = kPixelSigma * p.stdErr[c] + relFloor * std::abs(e[c]);
+        if (std::abs(p.mean[c] - e[c]) > tol && bad++ < 5)
+          ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": " << p.mean[c]
+                        << " expected " << e[c] << " +- " << tol;
+        sumDiff[c] += p.mean[c] - e[c];
+        sumVar[c] += double(p.stdErr[c]) * p.stdErr[c];
+      }
+    }
+  double n = double(img.width) * img.height;
+  for (int c = 0; c < 3; ++c) {
+    double meanDiff = sumDiff[c] / n, se = std::sqrt(sumVar[c]) / n;
+    EXPECT_LE(std::abs(meanDiff), 4.0 * se + 1e-6) << "image mean bias, channel " << c;
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+// --- white furnace ---
+struct FurnaceCase {
+  float sigmaT;
+  float g;
+};
+class WhiteFurnace : public ::testing::TestWithParam<FurnaceCase> {};
+
+TEST_P(WhiteFurnace, AlbedoOneMediumRendersOne) {
+  auto [sigmaT, g] = GetParam();
+  auto s = emptyScene(12, 12);
+  auto m = addMedium(*s, Color(0.0f), Color(sigmaT), g);
+  Shape sphere;
+  sphere.kind = Shape::Kind::Sphere;
+  sphere.type = "sphere";
+  sphere.radius = 1.0f;
+  sphere.interior = m.get();
+  s->shapes.push_back(sphere);
+  auto env = std::make_shared<ConstantEnvironment>(Color(1.0f));
+  s->environment = env.get();
+  s->lights.push_back(env);
+  s->camera.emplace(Camera::Kind::Perspective, Transform::lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0}),
+                    12, 12, 35.0f, 0.01f, 1e4f);
+  s->finalize();
+  auto integ = volpath();
+  auto img = test::renderStats(*s, *integ, 64);
+  expectImageEquals(img, [](int, int) { return Color(1.0f); });
+  // The furnace is a strong test only if the medium is actually seen: the image must
+  // have variance where the sphere is (a vacuum renders exactly 1 with no variance).
+  EXPECT_GT(img.at(6, 6).stdErr.r, 0.0f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Densities, WhiteFurnace,
+                         ::testing::Values(FurnaceCase{0.5f, 0.0f}, FurnaceCase{3.0f, 0.0f},
+                                           FurnaceCase{3.0f, 0.7f}, FurnaceCase{8.0f, -0.3f}));
+
+// --- slab transmittance ---
+TEST(VolPath, SlabTransmittanceIsBeerLambertPerChannel) {
+  const float d = 0.8f;
+  const Color sigmaT(0.5f, 1.5f, 3.0f);
+  const Color Le(2.0f, 3.0f, 4.0f);
+  auto s = emptyScene(8, 8);
+  // Chromatic medium, some of it scattering (maxDepth 1 counts only unscattered light).
+  auto m = addMedium(*s, sigmaT * 0.4f, sigmaT * 0.6f);
+  TriangleMesh slab = makeCube();
+  slab.applyTransform(Transform::scale({10, 10, d / 2}));
+  addMediumBox(*s, slab, m.get());
+  // Emitter at z = -2 facing +z, seen by an orthographic camera looking down -z.
+  Shape light;
+  light.type = "rectangle";
+  light.mesh = makeRectangle();
+  light.mesh.applyTransform(Transform::translate({0, 0, -2}) * Transform::scale({5, 5, 1}));
+  static DiffuseBSDF black(Color(0.0f));
+  light.bsdf = &black;
+  s->shapes.push_back(light);
+  s->camera.emplace(Camera::Kind::Orthographic, Transform::lookAt({0, 0, 3}, {0, 0, 0}, {0, 1, 0}),
+                    8, 8, 0.0f, 0.01f, 1e4f);
+  s->finalize();
+  auto area = std::make_shared<AreaLight>(&s->shapes[1], Le);
+  s->shapes[1].areaLight = area.get();
+  s->lights.push_back(area);
+  auto integ = volpath(1);
+  auto img = test::renderStats(*s, *integ, 2048);
+  Color expected = Le * exp(sigmaT * -d);
+  expectImageEquals(img, [&](int, int) { return expected; });
+}
+
+// --- air light: point light in an infinite medium, single scattering ---
+// L(pixel) = integral_0^inf sigma_s p(theta(t)) exp(-sigma_t t) exp(-sigma_t d(t)) I / d(t)^2 dt
+// along each camera ray, evaluated by Gauss-Legendre quadrature after the substitution
+// t = t0 + h tan(phi) (h: closest distance of the ray to the light), which removes the
+// 1/d^2 peak; averaged over 3x3 Gauss points inside the pixel (box filter).
+double gaussLegendre(const std::function<double(double)>& f, double a, double b, int panels) {
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                              0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                              0.4786286704993665, 0.2369268850561891};
+  double sum = 0, hw = (b - a) / panels;
+  for (int p = 0; p < panels; ++p) {
+    double lo = a + p * hw, mid = lo + 0.5 * hw;
+    for (int i = 0; i < 5; ++i) sum += w[i] * 0.5 * hw * f(mid + 0.5 * hw * x[i]);
+  }
+  return sum;
+}
+
+TEST(VolPath, AirLightMatchesQuadrature) {
+  const Color sigmaS(0.30f, 0.20f, 0.10f), sigmaA(0.05f, 0.10f, 0.15f);
+  const Color I(5.0f, 4.0f, 3.0f);
+  const Vec3 lightPos(0.6f, 0.3f, 2.0f);
+  const float g = 0.4f;
+  const int W = 10, H = 8;
+  auto s = emptyScene(W, H);
+  auto m = addMedium(*s, sigmaA, sigmaS, g);
+  auto pl = std::make_shared<PointLight>(lightPos, I);
+  pl->medium = m.get();
+  s->lights.push_back(pl);
+  Transform toWorld = Transform::lookAt({0, 0, 0}, {0, 0, 1}, {0, 1, 0});
+  s->camera.emplace(Camera::Kind::Perspective, toWorld, W, H, 70.0f, 0.01f, 1e4f);
+  s->camera->medium = m.get();
+  s->finalize();
+  auto integ = volpath(2);
+  auto img = test::renderStats(*s, *integ, 1024);
+
+  const Color sigmaT = sigmaS + sigmaA;
+  auto radiance = [&](const Ray& ray) {
+    Color L;
+    Vec3 o = ray.o, d = ray.d;
+    double t0 = dot(lightPos - o, d);
+    double h = length(lightPos - (o + d * float(t0)));
+    double phiMin = std::atan2(-t0, h);
+    for (int c = 0; c < 3; ++c) {
+      auto f = [&](double phi) {
+        double t = t0 + h * std::tan(phi);
+        Vec3 x = o + d * float(t);
+        Vec3 toL = lightPos - x;
+        double dist = length(toL);
+        float ph = henyeyGreenstein(dot(-(toL / float(dist)), -d), g);
+        return sigmaS[c] * ph * std::exp(-sigmaT[c] * (t + dist)) * I[c] / h;
+      };
+      L[c] = float(gaussLegendre(f, phiMin, M_PI / 2 - 1e-9, 64));
+    }
+    return L;
+  };
+  const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+  const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  expectImageEquals(
+      img,
+      [&](int x, int y) {
+        Color sum;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            Ray r = s->camera->generateRay(
+                {float(x + 0.5 + 0.5 * gx[i]), float(y + 0.5 + 0.5 * gx[j])});
+            sum += radiance(r) * float(gw[i] * gw[j] / 4.0);
+          }
+        return sum;
+      },
+      2e-3f);
+}
+
+// --- single scattering in a cube lit from above ---
+// Cube [-1,1]^3 of medium, directional light of irradiance E travelling along -y,
+// orthographic camera on the +z axis looking along -z, so every camera ray crosses the
+// cube along z at height y and sees light scattered by exactly 90 degrees. The light
+// reaching (x, y, z) has crossed 1 - y of medium; the camera sees the point through
+// 1 - z of it. Single scattering:
+//   L(y) = integral_{-1}^{1} sigma_s p(90) E exp(-sigma_t (1 - y)) exp(-sigma_t (1 - z)) dz
+//        = E sigma_s p(90) exp(-sigma_t (1 - y)) (1 - exp(-2 sigma_t)) / sigma_t.
+// A pixel averages exp(-sigma_t (1 - y)) over its rows [y0, y1] (box filter):
+//   (exp(-sigma_t (1 - y1)) - exp(-sigma_t (1 - y0))) / (sigma_t (y1 - y0)).
+class OrthoCube : public ::testing::TestWithParam<float> {};
+
+TEST_P(OrthoCube, SingleScatteringMatchesClosedForm) {
+  const float g = GetParam();
+  const Color sigmaS(0.8f, 0.5f, 0.3f), sigmaA(0.2f, 0.4f, 0.9f);
+  const Color E(3.0f, 2.0f, 1.5f);
+  const int N = 16;
+  auto s = emptyScene(N, N);
+  auto m = addMedium(*s, sigmaA, sigmaS, g);
+  addMediumBox(*s, makeCube(), m.get());
+  auto dl = std::make_shared<DirectionalLight>(Vec3(0, -1, 0), E);
+  s->lights.push_back(dl);
+  s->camera.emplace(Camera::Kind::Orthographic, Transform::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}),
+                    N, N, 0.0f, 0.01f, 1e4f);
+  s->finalize();
+  auto integ = volpath(2);
+  auto img = test::renderStats(*s, *integ, 512);
+  const Color sigmaT = sigmaS + sigmaA;
+  const float p90 = henyeyGreenstein(0.0f, g);
+  expectImageEquals(
+      img,
+      [&](int, int y) {
+        // Pixel row y covers world heights [y1, y0] from the top of the image down.
+        double y0 = 1.0 - 2.0 * y / N, y1 = 1.0 - 2.0 * (y + 1) / N;
+        Color L;
+        for (int c = 0; c < 3; ++c) {
+          double st = sigmaT[c];
+          double avg = (std::exp(-st * (1 - y0)) - std::exp(-st * (1 - y1))) / (st * (y0 - y1));
+          L[c] = float(E[c] * sigmaS[c] * p90 * avg * (1 - std::exp(-2 * st)) / st);
+        }
+        return L;
+      },
+      1e-3f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Phase, OrthoCube, ::testing::Values(0.0f, 0.5f));
+
+// --- determinism across thread counts ---
+TEST(VolPath, ImageIsIdenticalForAnyThreadCount) {
+  auto s = emptyScene(24, 16);
+  auto m = addMedium(*s, Color(0.1f, 0.2f, 0.3f), Color(0.5f, 0.4f, 0.3f), 0.3f);
+  addMediumBox(*s, makeCube(), m.get());
+  auto pl = std::make_shared<PointLight>(Vec3(0.2f, 0.5f, 0.1f), Color(2.0f));
+  pl->medium = m.get();
+  s->lights.push_back(pl);
+  s->camera.emplace(Camera::Kind::Perspective, Transform::lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0}),
+                    24, 16, 40.0f, 0.01f, 1e4f);
+  s->finalize();
+  auto integ = volpath();
+  RenderOptions opt;
+  opt.spp = 4;
+  opt.seed = 7;
+  Image a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    RenderStats st;
+    a = render(*s, *integ, opt, st);
+  }
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    RenderStats st;
+    b = render(*s, *integ, opt, st);
+  }
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  bool nonzero = false;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
+    nonzero |= !a.pixels[i].isBlack();
+  }
+  EXPECT_TRUE(nonzero);
+}
+
+}  // namespace
+}  // namespace haze
