@@ -18,9 +18,10 @@ using test::addMedium;
 using test::addMediumBox;
 using test::emptyScene;
 
-std::unique_ptr<Integrator> volpath(int maxDepth = -1) {
+std::unique_ptr<Integrator> volpath(int maxDepth = -1, int rrDepth = 5) {
   Properties p("integrator", "volpath", {});
   p.set("maxDepth", Properties::Kind::Integer, (long long)maxDepth, {});
+  p.set("rrDepth", Properties::Kind::Integer, (long long)rrDepth, {});
   return std::make_unique<VolPathIntegrator>(p);
 }
 
@@ -46,6 +47,22 @@ void expectImageEquals(const test::StatImage& img, const std::function<Color(int
       }
     }
   double n = double(img.width) * img.height;
+  // The figures the closing note quotes: the image-mean relative error per channel and
+  // the largest per-pixel deviation in standard errors.
+  double relSum = 0, expSum = 0, worstSigma = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      Color e = expected(x, y);
+      for (int c = 0; c < 3; ++c) {
+        const auto& p = img.at(x, y);
+        relSum += p.mean[c] - e[c];
+        expSum += e[c];
+        if (p.stdErr[c] > 0)
+          worstSigma = std::max(worstSigma, double(std::abs(p.mean[c] - e[c]) / p.stdErr[c]));
+      }
+    }
+  std::printf("[ figures  ] image-mean relative error %+.3e, worst pixel %.2f standard errors\n",
+              relSum / expSum, worstSigma);
   for (int c = 0; c < 3; ++c) {
     double meanDiff = sumDiff[c] / n, se = std::sqrt(sumVar[c]) / n;
     EXPECT_LE(std::abs(meanDiff), 4.0 * se + 1e-6) << "image mean bias, channel " << c;
@@ -54,14 +71,19 @@ void expectImageEquals(const test::StatImage& img, const std::function<Color(int
 }
 
 // --- white furnace ---
+// Russian roulette divides the throughput by q <= 0.95 at each survival, so in dense
+// albedo-1 media a path's weight grows as 0.95^-k: unbiased but heavy-tailed, which
+// makes the sample variance an unreliable error bar. Dense cases therefore run with
+// roulette off (rrDepth beyond any path), the light ones with the default rrDepth 5.
 struct FurnaceCase {
   float sigmaT;
   float g;
+  int rrDepth;
 };
 class WhiteFurnace : public ::testing::TestWithParam<FurnaceCase> {};
 
 TEST_P(WhiteFurnace, AlbedoOneMediumRendersOne) {
-  auto [sigmaT, g] = GetParam();
+  auto [sigmaT, g, rrDepth] = GetParam();
   auto s = emptyScene(12, 12);
   auto m = addMedium(*s, Color(0.0f), Color(sigmaT), g);
   Shape sphere;
@@ -76,8 +98,8 @@ TEST_P(WhiteFurnace, AlbedoOneMediumRendersOne) {
   s->camera.emplace(Camera::Kind::Perspective, Transform::lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0}),
                     12, 12, 35.0f, 0.01f, 1e4f);
   s->finalize();
-  auto integ = volpath();
-  auto img = test::renderStats(*s, *integ, 64);
+  auto integ = volpath(-1, rrDepth);
+  auto img = test::renderStats(*s, *integ, 256);
   expectImageEquals(img, [](int, int) { return Color(1.0f); });
   // The furnace is a strong test only if the medium is actually seen: the image must
   // have variance where the sphere is (a vacuum renders exactly 1 with no variance).
@@ -85,8 +107,9 @@ TEST_P(WhiteFurnace, AlbedoOneMediumRendersOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Densities, WhiteFurnace,
-                         ::testing::Values(FurnaceCase{0.5f, 0.0f}, FurnaceCase{3.0f, 0.0f},
-                                           FurnaceCase{3.0f, 0.7f}, FurnaceCase{8.0f, -0.3f}));
+                         ::testing::Values(FurnaceCase{0.5f, 0.0f, 5}, FurnaceCase{3.0f, 0.0f, 5},
+                                           FurnaceCase{3.0f, 0.7f, 1 << 20},
+                                           FurnaceCase{8.0f, -0.3f, 1 << 20}));
 
 // --- slab transmittance ---
 TEST(VolPath, SlabTransmittanceIsBeerLambertPerChannel) {
@@ -140,7 +163,10 @@ double gaussLegendre(const std::function<double(double)>& f, double a, double b,
 TEST(VolPath, AirLightMatchesQuadrature) {
   const Color sigmaS(0.30f, 0.20f, 0.10f), sigmaA(0.05f, 0.10f, 0.15f);
   const Color I(5.0f, 4.0f, 3.0f);
-  const Vec3 lightPos(0.6f, 0.3f, 2.0f);
+  // The light is outside the field of view, so every camera ray passes it at a distance
+  // of at least ~1 and the 1/d^2 of next-event estimation has finite variance (a light
+  // in view makes the variance of its pixel infinite, and the error bar meaningless).
+  const Vec3 lightPos(0.0f, 1.5f, 0.5f);
   const float g = 0.4f;
   const int W = 10, H = 8;
   auto s = emptyScene(W, H);
@@ -153,7 +179,7 @@ TEST(VolPath, AirLightMatchesQuadrature) {
   s->camera->medium = m.get();
   s->finalize();
   auto integ = volpath(2);
-  auto img = test::renderStats(*s, *integ, 1024);
+  auto img = test::renderStats(*s, *integ, 4096);
 
   const Color sigmaT = sigmaS + sigmaA;
   auto radiance = [&](const Ray& ray) {

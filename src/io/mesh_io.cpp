@@ -45,7 +45,7 @@ void finish(TriangleMesh& mesh, const SourceLoc& where, const std::string& path)
   for (const auto& n : mesh.normals)
     if (isFinite(n) && lengthSquared(n) == 0.0f) {
       logWarning(fmt::format("{}: {} has zero-length vertex normals; computing smooth normals",
-                             where.str(), path));
+                             where.file.empty() ? path : where.str(), path));
       mesh.normals.clear();
       break;
     }
@@ -88,17 +88,19 @@ void checkObjText(const std::string& text, const SourceLoc& where, const std::st
   size_t pos = 0;
   while (pos < text.size()) {
     ++line;
-    size_t eol = text.find('\n', pos);
+    // Lines end at \n, \r or \r\n, as tinyobjloader reads them.
+    size_t eol = text.find_first_of("\r\n", pos);
     if (eol == std::string::npos) eol = text.size();
+    size_t next = eol + (text.compare(eol, 2, "\r\n") == 0 ? 2 : 1);
     std::vector<std::pair<const char*, const char*>> toks;
     const char* p = text.data() + pos;
     const char* end = text.data() + eol;
-    pos = eol + 1;
+    pos = next;
     while (p < end) {
-      while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
       if (p >= end || *p == '#') break;
       const char* b = p;
-      while (p < end && *p != ' ' && *p != '\t' && *p != '\r') ++p;
+      while (p < end && *p != ' ' && *p != '\t') ++p;
       toks.emplace_back(b, p);
     }
     if (toks.empty()) continue;
@@ -112,8 +114,8 @@ void checkObjText(const std::string& text, const SourceLoc& where, const std::st
         double v;
         if (!parseFinite(toks[i].first, toks[i].second, v))
           fail(where, path, line,
-               fmt::format("'{}' is not a finite number", std::string(toks[i].first,
-                                                                      toks[i].second)));
+               fmt::format("'{}' is not a finite number",
+                           std::string(toks[i].first, toks[i].second)));
       }
       counts[key == "v" ? 0 : key == "vt" ? 1 : 2]++;
       continue;
@@ -137,13 +139,13 @@ void checkObjText(const std::string& text, const SourceLoc& where, const std::st
         }
         long idx;
         if (!parseIndex(part[k], idx) || idx == 0)
-          fail(where, path, line, fmt::format("bad {} index '{}' in face corner '{}'",
-                                              kindName[k], part[k], corner));
+          fail(where, path, line,
+               fmt::format("bad {} index '{}' in face corner '{}'", kindName[k], part[k], corner));
         if (idx < 0) {
           if (-idx > counts[k])
             fail(where, path, line,
-                 fmt::format("face refers to {} {} (relative), but only {} precede it",
-                             kindName[k], idx, counts[k]));
+                 fmt::format("face refers to {} {} (relative), but only {} precede it", kindName[k],
+                             idx, counts[k]));
         } else if (idx > maxIndex[k]) {
           maxIndex[k] = idx;
           maxLine[k] = line;
@@ -185,9 +187,18 @@ TriangleMesh loadObj(const std::string& path, const SourceLoc& where) {
     fail(where, path, 0, msg.empty() ? "cannot parse the OBJ file" : msg);
   }
 
+  // The text check above gives line numbers; this one guarantees what is indexed
+  // exists, whatever tinyobjloader made of the text.
+  const long nv = long(attrib.vertices.size() / 3), nn = long(attrib.normals.size() / 3),
+             nt = long(attrib.texcoords.size() / 2);
+  for (auto x : attrib.vertices)
+    if (!std::isfinite(double(x))) fail(where, path, 0, "a vertex coordinate is not finite");
   bool allNormals = true, allUvs = true;
   for (const auto& s : shapes)
     for (const auto& idx : s.mesh.indices) {
+      if (idx.vertex_index < 0 || idx.vertex_index >= nv || idx.normal_index >= nn ||
+          idx.texcoord_index >= nt)
+        fail(where, path, 0, "a face index is out of range");
       allNormals = allNormals && idx.normal_index >= 0;
       allUvs = allUvs && idx.texcoord_index >= 0;
     }

@@ -27,7 +27,8 @@ bool hasScale(const Transform& t) {
 // 36 x 24 mm frame's diagonal.
 float focalLengthToDiagonalFov(const Properties& p) {
   std::string f = p.getString("focalLength", "50mm");
-  std::string num = f.size() > 2 && f.compare(f.size() - 2, 2, "mm") == 0 ? f.substr(0, f.size() - 2) : f;
+  std::string num =
+      f.size() > 2 && f.compare(f.size() - 2, 2, "mm") == 0 ? f.substr(0, f.size() - 2) : f;
   char* end = nullptr;
   double v = std::strtod(num.c_str(), &end);
   if (num.empty() || end != num.c_str() + num.size() || !std::isfinite(v) || !(v > 0))
@@ -59,8 +60,7 @@ void Builder::buildSensor(PluginSpec& s, Object& o) {
     if (p.has("fov")) {
       if (p.has("focalLength")) p.fail("focalLength", "and 'fov' cannot both be given");
       float fov = p.getFloatInRange("fov", 90.0f, 0.0f, 180.0f, true, true);
-      std::string axis =
-          p.getEnum("fovAxis", "x", {"x", "y", "diagonal", "smaller", "larger"});
+      std::string axis = p.getEnum("fovAxis", "x", {"x", "y", "diagonal", "smaller", "larger"});
       fovX = horizontalFov(fov, axis, w, h);
     } else {
       p.declare("fovAxis");  // Mitsuba: used only with fov
@@ -96,8 +96,11 @@ void Builder::buildFilm(PluginSpec& s, Object& o) {
   p.ignore({"banner", "pixelFormat", "fileFormat", "highQualityEdges"}, why);
   p.ignore({"cropOffsetX", "cropOffsetY", "cropWidth", "cropHeight"},
            "haze renders the whole film");
-  if (s.type == "hdrfilm") p.ignore({"componentFormat", "attachLog"}, why);
-  else p.ignore({"tonemapMethod", "gamma", "exposure", "key", "burn"}, "PNG output is sRGB-encoded as is");
+  if (s.type == "hdrfilm")
+    p.ignore({"componentFormat", "attachLog"}, why);
+  else
+    p.ignore({"tonemapMethod", "gamma", "exposure", "key", "burn"},
+             "PNG output is sRGB-encoded as is");
   if (Child* f = takeOne(s, "rfilter")) o.film.filter = f->obj->filter;
 }
 

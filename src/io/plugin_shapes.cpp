@@ -56,8 +56,9 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
     float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
     float scale = similarityScale(toWorld);
     if (scale <= 0)
-      p.fail("toWorld", "must be a similarity (uniform scale, rotation, translation) for a "
-                        "sphere");
+      p.fail("toWorld",
+             "must be a similarity (uniform scale, rotation, translation) for a "
+             "sphere");
     shape.kind = Shape::Kind::Sphere;
     shape.center = toWorld.point(center);
     shape.radius = radius * scale;
@@ -78,8 +79,10 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
         p.ignore({"srgb"}, "vertex colours are not read");
       }
       p.ignore({"maxSmoothAngle"}, "normals are used as given, or smoothed over all angles");
-      if (faceNormals) mesh.normals.clear();
-      else if (mesh.normals.empty()) computeSmoothNormals(mesh);
+      if (faceNormals)
+        mesh.normals.clear();
+      else if (mesh.normals.empty())
+        computeSmoothNormals(mesh);
     } else if (s.type == "rectangle") {
       mesh = makeRectangle();
     } else if (s.type == "cube") {
@@ -111,13 +114,19 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
                  e->obj->type);
     o.shapeEmitter = e->obj;
   }
+  // Defaults as Mitsuba's Shape::configure: an emitter gets an all-absorbing diffuse
+  // BSDF (even on a medium boundary), a medium boundary a null one, anything else a
+  // 0.5 diffuse.
   if (Child* b = takeOne(s, "bsdf")) {
+    if (b->obj->nullBsdf && o.shapeEmitter)
+      throwInput(b->loc, "a shape with an area emitter cannot have a null bsdf (as in Mitsuba)");
     shape.bsdf = b->obj->nullBsdf ? nullptr : b->obj->bsdf.get();
+  } else if (o.shapeEmitter) {
+    shape.bsdf = defaultBsdf(0.0f);
   } else if (shape.isMediumTransition()) {
     shape.bsdf = nullptr;  // an index-matched boundary between media
   } else {
-    // As Mitsuba: a grey diffuse default, black for emitters.
-    shape.bsdf = defaultBsdf(o.shapeEmitter ? 0.0f : 0.5f);
+    shape.bsdf = defaultBsdf(0.5f);
   }
   o.shape = std::move(shape);
 }

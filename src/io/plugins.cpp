@@ -27,8 +27,8 @@ const std::vector<TypeTable>& typeTables() {
       {"bsdf",
        {"diffuse", "dielectric", "thindielectric", "conductor", "plastic", "twosided", "null"},
        {"roughdiffuse", "roughdielectric", "roughconductor", "roughplastic", "coating",
-        "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf", "blendbsdf",
-        "mask", "difftrans", "hk", "irawan"}},
+        "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf", "blendbsdf", "mask",
+        "difftrans", "hk", "irawan"}},
       {"shape",
        {"obj", "ply", "rectangle", "cube", "disk", "sphere"},
        {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"}},
@@ -41,8 +41,8 @@ const std::vector<TypeTable>& typeTables() {
        {"envmap", "sunsky", "sky", "sun", "collimated"}},
       {"sensor",
        {"perspective", "orthographic"},
-       {"thinlens", "telecentric", "spherical", "irradiancemeter", "radiancemeter",
-        "fluencemeter", "perspective_rdist"}},
+       {"thinlens", "telecentric", "spherical", "irradiancemeter", "radiancemeter", "fluencemeter",
+        "perspective_rdist"}},
       {"film", {"hdrfilm", "ldrfilm"}, {"tiledhdrfilm", "mfilm"}},
       // mitchell, catmullrom and lanczos are accepted with a warning (gaussian instead).
       {"rfilter", {"box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos"}, {}},
@@ -82,15 +82,16 @@ float getIOR(const xml::Params& p, const std::string& name, const std::string& d
       char* end = nullptr;
       double d = std::strtod(s.c_str(), &end);
       if (s.empty() || end != s.c_str() + s.size())
-        p.props.fail(name, fmt::format("is \"{}\": neither a number nor a known material{}; "
-                                       "known: {}",
-                                       s, suggestion(s, namedIORList()),
-                                       joinNames(namedIORList())));
+        p.props.fail(name,
+                     fmt::format("is \"{}\": neither a number nor a known material{}; "
+                                 "known: {}",
+                                 s, suggestion(s, namedIORList()), joinNames(namedIORList())));
       if (!std::isfinite(d)) p.props.fail(name, "must be a finite number");
       v = float(d);
     }
   }
-  if (!(v > 0)) p.props.fail(name, fmt::format("is {}: an index of refraction must be positive", v));
+  if (!(v > 0))
+    p.props.fail(name, fmt::format("is {}: an index of refraction must be positive", v));
   return v;
 }
 
@@ -114,8 +115,8 @@ const std::vector<ConductorData>& conductors() {
 }  // namespace
 
 const std::vector<std::string>& pluginElements() {
-  static const std::vector<std::string> names = {"bsdf",   "shape",   "medium",  "phase",
-                                                 "emitter", "sensor", "film",    "rfilter",
+  static const std::vector<std::string> names = {"bsdf",    "shape",      "medium", "phase",
+                                                 "emitter", "sensor",     "film",   "rfilter",
                                                  "sampler", "integrator", "texture"};
   return names;
 }
@@ -167,17 +168,28 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
   o->id = s.id;
   o->loc = s.loc;
   const std::string& e = s.element;
-  if (e == "bsdf") buildBsdf(s, *o);
-  else if (e == "medium") buildMedium(s, *o);
-  else if (e == "phase") buildPhase(s, *o);
-  else if (e == "shape") buildShape(s, *o);
-  else if (e == "emitter") buildEmitter(s, *o);
-  else if (e == "sensor") buildSensor(s, *o);
-  else if (e == "film") buildFilm(s, *o);
-  else if (e == "rfilter") buildRFilter(s, *o);
-  else if (e == "sampler") buildSampler(s, *o);
-  else if (e == "integrator") o->integrator = s.params.props;  // names checked by the integrator
-  else throwInput(s.loc, "<{}> is not supported", e);
+  if (e == "bsdf")
+    buildBsdf(s, *o);
+  else if (e == "medium")
+    buildMedium(s, *o);
+  else if (e == "phase")
+    buildPhase(s, *o);
+  else if (e == "shape")
+    buildShape(s, *o);
+  else if (e == "emitter")
+    buildEmitter(s, *o);
+  else if (e == "sensor")
+    buildSensor(s, *o);
+  else if (e == "film")
+    buildFilm(s, *o);
+  else if (e == "rfilter")
+    buildRFilter(s, *o);
+  else if (e == "sampler")
+    buildSampler(s, *o);
+  else if (e == "integrator")
+    o->integrator = s.params.props;  // names checked by the integrator
+  else
+    throwInput(s.loc, "<{}> is not supported", e);
   if (e != "integrator") s.params.props.checkAllUsed();
   for (const auto& c : s.children)
     if (!c.used)
@@ -194,8 +206,10 @@ void Builder::buildBsdf(PluginSpec& s, Object& o) {
     float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
     Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
     Color t = p.getNonNegativeColor("specularTransmittance", Color(1.0f));
-    if (s.type == "dielectric") b = std::make_shared<DielectricBSDF>(eta, r, t);
-    else b = std::make_shared<ThinDielectricBSDF>(eta, r, t);
+    if (s.type == "dielectric")
+      b = std::make_shared<DielectricBSDF>(eta, r, t);
+    else
+      b = std::make_shared<ThinDielectricBSDF>(eta, r, t);
   } else if (s.type == "conductor") {
     std::string material = p.getString("material", "Cu");
     Color eta, k;
@@ -265,8 +279,9 @@ void Builder::buildPhase(PluginSpec& s, Object& o) {
 void Builder::buildMedium(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
   if (p.has("material"))
-    p.fail("material", "names a medium material: named medium materials are not supported; "
-                       "give sigmaS/sigmaA");
+    p.fail("material",
+           "names a medium material: named medium materials are not supported; "
+           "give sigmaS/sigmaA");
   bool hs = p.has("sigmaS"), ha = p.has("sigmaA"), ht = p.has("sigmaT"), hal = p.has("albedo");
   if ((hs || ha) && (ht || hal)) {
     std::string second = ht ? "sigmaT" : "albedo";
@@ -284,7 +299,8 @@ void Builder::buildMedium(PluginSpec& s, Object& o) {
     sigmaS = sigmaT * albedo;
     sigmaA = sigmaT * (Color(1.0f) - albedo);
   } else {
-    throwInput(s.loc, "<medium type=\"homogeneous\"> needs sigmaS and sigmaA, or sigmaT and albedo");
+    throwInput(s.loc,
+               "<medium type=\"homogeneous\"> needs sigmaS and sigmaA, or sigmaT and albedo");
   }
   float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
   auto m = std::make_shared<HomogeneousMedium>(sigmaA * scale, sigmaS * scale);
@@ -315,7 +331,8 @@ void Builder::buildEmitter(PluginSpec& s, Object& o) {
       p.fail("direction", "and 'toWorld' cannot both be given");
     Vec3 d = p.getTransform("toWorld", Transform()).vector({0, 0, 1});
     d = p.getVector("direction", d);
-    if (!(length(d) > 0)) p.fail(p.has("direction") ? "direction" : "toWorld", "gives a zero direction");
+    if (!(length(d) > 0))
+      p.fail(p.has("direction") ? "direction" : "toWorld", "gives a zero direction");
     light = std::make_shared<DirectionalLight>(d, p.getNonNegativeColor("irradiance", Color(1.0f)));
   } else if (s.type == "constant") {
     light = std::make_shared<ConstantEnvironment>(p.getNonNegativeColor("radiance", Color(1.0f)));
@@ -326,8 +343,9 @@ void Builder::buildEmitter(PluginSpec& s, Object& o) {
   }
   if (Child* m = takeOne(s, "medium")) {
     if (o.areaEmitter)
-      throwInput(m->loc, "an area emitter sits in its shape's exterior medium; give the "
-                         "medium to the shape (<ref name=\"exterior\" .../>)");
+      throwInput(m->loc,
+                 "an area emitter sits in its shape's exterior medium; give the "
+                 "medium to the shape (<ref name=\"exterior\" .../>)");
     light->medium = m->obj->medium.get();
   }
   if (light) {
@@ -345,8 +363,7 @@ void Builder::addToScene(const std::shared_ptr<Object>& o) {
     if (o->shapeEmitter)
       slots_.push_back({nullptr, index, o->shapeEmitter->radiance, o->shapeEmitter->id});
   } else if (e == "emitter") {
-    if (o->areaEmitter)
-      throwInput(o->loc, "area emitters must be nested in a shape");
+    if (o->areaEmitter) throwInput(o->loc, "area emitters must be nested in a shape");
     if (o->type == "constant") {
       if (scene_.environment)
         throwInput(o->loc, "only one environment emitter is allowed (the first is at {})",

@@ -21,16 +21,16 @@ struct Object {
   bool nullBsdf = false;
   std::shared_ptr<Medium> medium;
   std::shared_ptr<const PhaseFunction> phase;
-  std::shared_ptr<Light> light;         // emitter, except area emitters
-  bool areaEmitter = false;             // emitter type="area": waits for its shape
-  Color radiance;                       // area emitter
-  std::optional<Shape> shape;           // shape, until added to the scene
+  std::shared_ptr<Light> light;          // emitter, except area emitters
+  bool areaEmitter = false;              // emitter type="area": waits for its shape
+  Color radiance;                        // area emitter
+  std::optional<Shape> shape;            // shape, until added to the scene
   std::shared_ptr<Object> shapeEmitter;  // shape: its area emitter, if any
-  std::optional<Camera> camera;         // sensor
-  Film film;                            // sensor, film
-  FilmFilter filter;                    // rfilter
-  int sampleCount = 4;                  // sensor, sampler
-  Properties integrator;                // integrator
+  std::optional<Camera> camera;          // sensor
+  Film film;                             // sensor, film
+  FilmFilter filter;                     // rfilter
+  int sampleCount = 4;                   // sensor, sampler
+  Properties integrator;                 // integrator
 };
 
 // A nested plugin element or a <ref>, as its parent sees it.
@@ -44,7 +44,7 @@ struct Child {
 };
 
 struct PluginSpec {
-  std::string element, type, id, parent;  // parent: the enclosing element ("scene", ...)
+  std::string element, type, id;
   SourceLoc loc;
   xml::Params params;
   std::vector<Child> children;

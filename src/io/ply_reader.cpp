@@ -2,6 +2,7 @@
 // as packed binary values of either byte order.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cmath>
@@ -23,11 +24,11 @@ enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
 bool parseType(const std::string& s, PlyType& t) {
   static const std::pair<const char*, PlyType> names[] = {
-      {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
-      {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},     {"int16", PlyType::Int16},
-      {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
-      {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
-      {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+      {"char", PlyType::Int8},      {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
+      {"uint8", PlyType::UInt8},    {"short", PlyType::Int16},     {"int16", PlyType::Int16},
+      {"ushort", PlyType::UInt16},  {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
+      {"int32", PlyType::Int32},    {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
+      {"float", PlyType::Float32},  {"float32", PlyType::Float32}, {"double", PlyType::Float64},
       {"float64", PlyType::Float64}};
   for (const auto& [n, type] : names)
     if (s == n) {
@@ -81,22 +82,39 @@ class PlyBody {
     bad = false;
     if (format_ == PlyFormat::Ascii) return readText(t, out, bad);
     size_t n = sizeOf(t);
-    if (data_.size() - pos_ < n) return false;
+    if (pos_ > data_.size() || data_.size() - pos_ < n) return false;
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     pos_ += n;
-    bool swap = (format_ == PlyFormat::BinaryBigEndian) != (std::endian::native == std::endian::big);
+    bool swap =
+        (format_ == PlyFormat::BinaryBigEndian) != (std::endian::native == std::endian::big);
     if (swap)
       for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case PlyType::Int8: out = double(int8_t(b[0])); break;
-      case PlyType::UInt8: out = double(b[0]); break;
-      case PlyType::Int16: out = double(load<int16_t>(b)); break;
-      case PlyType::UInt16: out = double(load<uint16_t>(b)); break;
-      case PlyType::Int32: out = double(load<int32_t>(b)); break;
-      case PlyType::UInt32: out = double(load<uint32_t>(b)); break;
-      case PlyType::Float32: out = double(load<float>(b)); break;
-      case PlyType::Float64: out = load<double>(b); break;
+      case PlyType::Int8:
+        out = double(int8_t(b[0]));
+        break;
+      case PlyType::UInt8:
+        out = double(b[0]);
+        break;
+      case PlyType::Int16:
+        out = double(load<int16_t>(b));
+        break;
+      case PlyType::UInt16:
+        out = double(load<uint16_t>(b));
+        break;
+      case PlyType::Int32:
+        out = double(load<int32_t>(b));
+        break;
+      case PlyType::UInt32:
+        out = double(load<uint32_t>(b));
+        break;
+      case PlyType::Float32:
+        out = double(load<float>(b));
+        break;
+      case PlyType::Float64:
+        out = load<double>(b);
+        break;
     }
     return true;
   }
@@ -164,10 +182,14 @@ Header readHeader(const std::string& data, const SourceLoc& where, const std::st
     if (key == "format") {
       std::string f, version;
       ss >> f >> version;
-      if (f == "ascii") h.format = PlyFormat::Ascii;
-      else if (f == "binary_little_endian") h.format = PlyFormat::BinaryLittleEndian;
-      else if (f == "binary_big_endian") h.format = PlyFormat::BinaryBigEndian;
-      else fail(where, path, line, fmt::format("unknown PLY format '{}'", f));
+      if (f == "ascii")
+        h.format = PlyFormat::Ascii;
+      else if (f == "binary_little_endian")
+        h.format = PlyFormat::BinaryLittleEndian;
+      else if (f == "binary_big_endian")
+        h.format = PlyFormat::BinaryBigEndian;
+      else
+        fail(where, path, line, fmt::format("unknown PLY format '{}'", f));
       haveFormat = true;
     } else if (key == "element") {
       PlyElement e;
@@ -204,7 +226,7 @@ Header readHeader(const std::string& data, const SourceLoc& where, const std::st
     }
   }
   if (!haveFormat) fail(where, path, line, "the PLY header has no 'format' line");
-  h.bodyStart = pos;
+  h.bodyStart = std::min(pos, data.size());
   h.bodyLine = line + 1;
   return h;
 }
@@ -260,7 +282,8 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
     std::vector<uint32_t> face;
     for (size_t item = 0; item < e.count; ++item) {
       auto itemNote = [&]() {
-        return body.line() > 0 ? std::string() : fmt::format(" ({} {} of {})", e.name, item, e.count);
+        return body.line() > 0 ? std::string()
+                               : fmt::format(" ({} {} of {})", e.name, item, e.count);
       };
       auto get = [&](PlyType t) {
         double v = 0;
@@ -282,7 +305,8 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
           continue;
         }
         double n = get(prop.countType);
-        if (n < 0) fail(where, path, body.line(), fmt::format("negative list length{}", itemNote()));
+        if (n < 0)
+          fail(where, path, body.line(), fmt::format("negative list length{}", itemNote()));
         bool indices = isFace && int(p) == pidx;
         if (indices) face.clear();
         for (size_t k = 0; k < size_t(n); ++k) {
@@ -298,7 +322,8 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
       if (isVertex) {
         Vec3 pos(float(values[px]), float(values[py]), float(values[pz]));
         if (!isFinite(pos))
-          fail(where, path, body.line(), fmt::format("vertex {} is not finite{}", item, itemNote()));
+          fail(where, path, body.line(),
+               fmt::format("vertex {} is not finite{}", item, itemNote()));
         mesh.positions.push_back(pos);
         if (pnx >= 0) {
           Vec3 n(float(values[pnx]), float(values[pny]), float(values[pnz]));
@@ -317,7 +342,8 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
       }
     }
   }
-  if (!sawFaces) fail(where, path, 0, "the PLY file has no 'face' element (point clouds are not meshes)");
+  if (!sawFaces)
+    fail(where, path, 0, "the PLY file has no 'face' element (point clouds are not meshes)");
   meshio::finish(mesh, where, path);
   return mesh;
 }

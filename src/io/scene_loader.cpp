@@ -39,7 +39,7 @@ class Loader {
   void loadFile(const std::string& path, const SourceLoc& from);
   void sceneChildren(const Node& root);
   void include(const Node& n);
-  std::shared_ptr<Object> plugin(const Node& n, const std::string& parent);
+  std::shared_ptr<Object> plugin(const Node& n);
   Child ref(const Node& n);
   [[noreturn]] void unknownElement(const Node& n, const std::string& where,
                                    const std::vector<std::string>& allowed);
@@ -68,7 +68,8 @@ void Loader::loadFile(const std::string& path, const SourceLoc& from) {
   }
   if (!root) throw InputError(SourceLoc{path, 1}, "no <scene> element");
   Node r{&f, root};
-  if (r.name() != "scene") throwInput(r.loc(), "the root element is <{}>; expected <scene>", r.name());
+  if (r.name() != "scene")
+    throwInput(r.loc(), "the root element is <{}>; expected <scene>", r.name());
   attrs_.check(r, {"version"});
   if (auto v = attrs_.get(r, "version")) {
     if (v->rfind("2.", 0) == 0 || v->rfind("3.", 0) == 0)
@@ -103,7 +104,7 @@ void Loader::sceneChildren(const Node& root) {
     } else if (xml::isPropertyElement(e)) {
       throwInput(n.loc(), "<{}> at scene level: parameters belong inside a plugin", e);
     } else if (std::find(sceneElements.begin(), sceneElements.end(), e) != sceneElements.end()) {
-      builder_.addToScene(plugin(n, "scene"));
+      builder_.addToScene(plugin(n));
     } else {
       unknownElement(n, "<scene>", sceneElements);
     }
@@ -115,8 +116,9 @@ void Loader::include(const Node& n) {
   std::string name = attrs_.require(n, "filename");
   auto path = xml::resolvePath(name, n.file->path);
   if (!path)
-    throwInput(n.loc(), "included file '{}' not found (looked next to {} and in the working "
-                        "directory)",
+    throwInput(n.loc(),
+               "included file '{}' not found (looked next to {} and in the working "
+               "directory)",
                name, n.file->path);
   std::string canon = canonical(*path);
   for (const auto& [c, shown] : includeStack_)
@@ -156,14 +158,13 @@ Child Loader::ref(const Node& n) {
   return c;
 }
 
-std::shared_ptr<Object> Loader::plugin(const Node& n, const std::string& parent) {
+std::shared_ptr<Object> Loader::plugin(const Node& n) {
   std::string e = n.name();
   if (e == "texture")
     throwInput(n.loc(), "textures are not supported yet; use rgb/spectrum values");
   attrs_.check(n, {"type", "id", "name"});
   PluginSpec spec;
   spec.element = e;
-  spec.parent = parent;
   spec.loc = n.loc();
   spec.type = attrs_.require(n, "type");
   loader::checkPluginType(e, spec.type, spec.loc);
@@ -200,7 +201,7 @@ std::shared_ptr<Object> Loader::plugin(const Node& n, const std::string& parent)
       child.element = ce;
       child.loc = cn.loc();
       child.name = attrs_.get(cn, "name").value_or("");
-      child.obj = plugin(cn, e);
+      child.obj = plugin(cn);
       spec.children.push_back(std::move(child));
     } else if (ce == "include" || ce == "default") {
       throwInput(cn.loc(), "<{}> belongs directly in <scene>", ce);
@@ -226,9 +227,10 @@ std::unique_ptr<Scene> loadScene(const std::string& path,
   }
   scene->finalize();
   if (!scene->camera) {
-    logWarning(fmt::format("{}: no <sensor>; using a 45 degree perspective camera that sees the "
-                           "whole scene",
-                           path));
+    logWarning(
+        fmt::format("{}: no <sensor>; using a 45 degree perspective camera that sees the "
+                    "whole scene",
+                    path));
     scene->camera = loader::Builder::defaultCamera(scene->bounds, scene->film);
   }
   return scene;

@@ -25,7 +25,8 @@ std::unique_ptr<File> parseFile(const std::string& path, const SourceLoc& from) 
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::string why = std::strerror(errno);
-    if (from.file.empty()) throw InputError(SourceLoc{path, 0}, "cannot open the scene file: " + why);
+    if (from.file.empty())
+      throw InputError(SourceLoc{path, 0}, "cannot open the scene file: " + why);
     throwInput(from, "cannot open scene file '{}': {}", path, why);
   }
   std::ostringstream ss;
@@ -161,14 +162,15 @@ std::vector<double> parseNumberList(const std::string& text, const SourceLoc& lo
 
 Vec3 parseVec3(const std::string& text, const SourceLoc& loc, const std::string& what) {
   std::vector<double> v = parseNumberList(text, loc, what);
-  if (v.size() != 3) throwInput(loc, "{}: expected three numbers \"x, y, z\", got '{}'", what, text);
+  if (v.size() != 3)
+    throwInput(loc, "{}: expected three numbers \"x, y, z\", got '{}'", what, text);
   return {float(v[0]), float(v[1]), float(v[2])};
 }
 
 bool isPropertyElement(const std::string& e) {
-  static const char* names[] = {"integer", "float",  "boolean", "string",    "rgb",      "srgb",
-                                "spectrum", "point", "vector",  "transform", "blackbody",
-                                "animation"};
+  static const char* names[] = {"integer", "float",     "boolean",   "string",
+                                "rgb",     "srgb",      "spectrum",  "point",
+                                "vector",  "transform", "blackbody", "animation"};
   for (const char* n : names)
     if (e == n) return true;
   return false;
@@ -237,8 +239,8 @@ Transform readLookAt(const Attributes& attrs, const Node& n) {
     up = parseVec3(*u, n.loc(), "<lookat> up");
     if (!(length(up) > 0)) throwInput(n.loc(), "<lookat>: up is the zero vector");
     if (!(length(cross(normalize(up), dir)) > 1e-5f))
-      throwInput(n.loc(), "<lookat>: up ({}, {}, {}) is parallel to the view direction", up.x,
-                 up.y, up.z);
+      throwInput(n.loc(), "<lookat>: up ({}, {}, {}) is parallel to the view direction", up.x, up.y,
+                 up.z);
   } else {
     up = Frame(dir).t;  // no up given: any direction perpendicular to the view
   }
@@ -263,9 +265,12 @@ Transform readTransform(const Attributes& attrs, const Node& n) {
       Vec3 s;
       if (value && !(attrs.get(op, "x") || attrs.get(op, "y") || attrs.get(op, "z"))) {
         std::vector<double> v = parseNumberList(*value, op.loc(), "<scale> value");
-        if (v.size() == 1) s = Vec3(float(v[0]));
-        else if (v.size() == 3) s = Vec3(float(v[0]), float(v[1]), float(v[2]));
-        else throwInput(op.loc(), "<scale> value: expected one or three numbers, got '{}'", *value);
+        if (v.size() == 1)
+          s = Vec3(float(v[0]));
+        else if (v.size() == 3)
+          s = Vec3(float(v[0]), float(v[1]), float(v[2]));
+        else
+          throwInput(op.loc(), "<scale> value: expected one or three numbers, got '{}'", *value);
       } else {
         s = readXYZ(attrs, op, 1.0f, true);
       }
@@ -305,7 +310,8 @@ Transform readTransform(const Attributes& attrs, const Node& n) {
 void readProperty(const Attributes& attrs, const Node& n, Params& params) {
   using K = Properties::Kind;
   std::string e = n.name();
-  if (e == "blackbody") throwInput(n.loc(), "<blackbody> spectra are not supported; give rgb values");
+  if (e == "blackbody")
+    throwInput(n.loc(), "<blackbody> spectra are not supported; give rgb values");
   if (e == "animation") throwInput(n.loc(), "animated transforms are not supported");
   std::string name = attrs.require(n, "name");
   if (name.empty()) throwInput(n.loc(), "<{}>: the name is empty", e);

@@ -3,11 +3,10 @@
 // srgb, spectrum, point, vector, transform) turned into typed Properties values.
 // Internal to the scene loader.
 #pragma once
-#include <pugixml.hpp>
-
 #include <map>
 #include <memory>
 #include <optional>
+#include <pugixml.hpp>
 #include <string>
 #include <vector>
 
@@ -40,8 +39,7 @@ struct Node {
 // Attribute values with $name substitution from -D defines (first) and <default>s.
 class Attributes {
  public:
-  explicit Attributes(std::map<std::string, std::string> defines)
-      : defines_(std::move(defines)) {}
+  explicit Attributes(std::map<std::string, std::string> defines) : defines_(std::move(defines)) {}
   // <default name value>: takes effect unless the name is already defined.
   void addDefault(const std::string& name, const std::string& value);
 
