@@ -35,6 +35,14 @@ class BSDF {
   std::string id;
 };
 
+// Base of the purely specular BSDFs: no non-delta lobe to evaluate or sample by pdf.
+class SpecularBSDF : public BSDF {
+ public:
+  Color eval(const Vec3&, const Vec3&, TransportMode) const override { return Color(0.0f); }
+  float pdf(const Vec3&, const Vec3&) const override { return 0; }
+  bool isDelta() const override { return true; }
+};
+
 class DiffuseBSDF final : public BSDF {
  public:
   explicit DiffuseBSDF(const Color& reflectance) : r_(reflectance) {}
@@ -49,15 +57,12 @@ class DiffuseBSDF final : public BSDF {
 };
 
 // Smooth dielectric interface; eta = intIOR / extIOR.
-class DielectricBSDF final : public BSDF {
+class DielectricBSDF final : public SpecularBSDF {
  public:
   DielectricBSDF(float eta, const Color& specR, const Color& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
-  Color eval(const Vec3&, const Vec3&, TransportMode) const override { return Color(0.0f); }
-  float pdf(const Vec3&, const Vec3&) const override { return 0; }
   bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
               BSDFSample& out) const override;
-  bool isDelta() const override { return true; }
   std::string describe() const override;
   float eta() const { return eta_; }
 
@@ -67,15 +72,12 @@ class DielectricBSDF final : public BSDF {
 };
 
 // A thin dielectric sheet: interreflections inside it summed, no change of direction.
-class ThinDielectricBSDF final : public BSDF {
+class ThinDielectricBSDF final : public SpecularBSDF {
  public:
   ThinDielectricBSDF(float eta, const Color& specR, const Color& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
-  Color eval(const Vec3&, const Vec3&, TransportMode) const override { return Color(0.0f); }
-  float pdf(const Vec3&, const Vec3&) const override { return 0; }
   bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
               BSDFSample& out) const override;
-  bool isDelta() const override { return true; }
   std::string describe() const override;
 
  private:
@@ -85,15 +87,12 @@ class ThinDielectricBSDF final : public BSDF {
 
 // Smooth conductor; eta and k relative to the exterior (k = 0 and eta = 0 mean a
 // perfect mirror, Mitsuba's material "none").
-class ConductorBSDF final : public BSDF {
+class ConductorBSDF final : public SpecularBSDF {
  public:
   ConductorBSDF(const Color& eta, const Color& k, const Color& specR, bool perfectMirror)
       : eta_(eta), k_(k), specR_(specR), mirror_(perfectMirror) {}
-  Color eval(const Vec3&, const Vec3&, TransportMode) const override { return Color(0.0f); }
-  float pdf(const Vec3&, const Vec3&) const override { return 0; }
   bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
               BSDFSample& out) const override;
-  bool isDelta() const override { return true; }
   std::string describe() const override;
 
  private:

@@ -14,15 +14,25 @@ std::string vecStr(const Vec3& c) { return fmt::format("({}, {}, {})", c.x, c.y,
 }  // namespace
 
 // --- point ---
-LightSample PointLight::sampleLi(const Vec3& ref, Vec2, float) const {
+namespace {
+// Geometry of a point emitter at p seen from ref; Li holds 1/d^2, to be scaled by the
+// intensity toward ref.
+LightSample pointEmitterSample(const Vec3& p, const Vec3& ref) {
   LightSample s;
-  Vec3 d = p_ - ref;
+  Vec3 d = p - ref;
   float d2 = lengthSquared(d);
   s.dist = std::sqrt(d2);
   s.wi = d / s.dist;
-  s.Li = I_ / d2;
+  s.Li = Color(1.0f / d2);
   s.pdf = 1;
   s.delta = true;
+  return s;
+}
+}  // namespace
+
+LightSample PointLight::sampleLi(const Vec3& ref, Vec2, float) const {
+  LightSample s = pointEmitterSample(p_, ref);
+  s.Li *= I_;
   return s;
 }
 EmissionSample PointLight::sampleEmission(Vec2, Vec2 uDir, float) const {
@@ -51,14 +61,8 @@ float SpotLight::falloff(float cosTheta) const {
   return (cutoff_ - theta) / (cutoff_ - beam_);
 }
 LightSample SpotLight::sampleLi(const Vec3& ref, Vec2, float) const {
-  LightSample s;
-  Vec3 d = p_ - ref;
-  float d2 = lengthSquared(d);
-  s.dist = std::sqrt(d2);
-  s.wi = d / s.dist;
-  s.Li = I_ * (falloff(dot(-s.wi, frame_.n)) / d2);
-  s.pdf = 1;
-  s.delta = true;
+  LightSample s = pointEmitterSample(p_, ref);
+  s.Li *= I_ * falloff(dot(-s.wi, frame_.n));
   return s;
 }
 EmissionSample SpotLight::sampleEmission(Vec2, Vec2 uDir, float) const {
