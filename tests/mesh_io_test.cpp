@@ -1,0 +1,99 @@
+// OBJ and PLY readers: round trips, and bad meshes reported at the right line.
+#include "io/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "loader_fixture.h"
+
+namespace haze {
+namespace {
+
+using namespace test;
+namespace fs = std::filesystem;
+
+// --- meshes ---
+
+TEST_F(LoaderTest, PlyAsciiAndBinaryRoundTrip) {
+  TriangleMesh a = loadPly(write("a.ply", kQuadPlyAscii), {});
+  EXPECT_EQ(a.triangleCount(), 2u);
+  EXPECT_EQ(a.positions.size(), 4u);
+  EXPECT_EQ(a.normals.size(), 4u);
+  ASSERT_EQ(a.uvs.size(), 4u);
+  EXPECT_FLOAT_EQ(a.uvs[2].x, 1.0f);
+  EXPECT_EQ(a.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+  for (bool big : {false, true}) {
+    TriangleMesh b = loadPly(write(big ? "be.ply" : "le.ply", binaryQuadPly(big)), {});
+    EXPECT_EQ(b.triangleCount(), 2u);
+    ASSERT_EQ(b.positions.size(), 4u);
+    EXPECT_FLOAT_EQ(b.positions[2].x, 2.0f);
+    EXPECT_FLOAT_EQ(b.positions[2].y, 2.0f);
+    EXPECT_TRUE(b.normals.empty());
+    EXPECT_EQ(b.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+  }
+}
+
+TEST_F(LoaderTest, ObjMergesAndDedupes) {
+  TriangleMesh m = loadObj(write("q.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n"
+                                 "g other\nf -4 -2 -1\n"),
+                           {});
+  EXPECT_EQ(m.triangleCount(), 3u);
+  EXPECT_EQ(m.positions.size(), 4u);
+  EXPECT_TRUE(m.normals.empty());
+  computeSmoothNormals(m);
+  ASSERT_EQ(m.normals.size(), 4u);
+  EXPECT_NEAR(m.normals[0].z, 1.0f, 1e-6);
+}
+
+TEST_F(LoaderTest, TruncatedBinaryPly) {
+  std::string full = binaryQuadPly(false);
+  std::string ply = write("cut.ply", full.substr(0, full.size() - 7));
+  try {
+    loadPly(ply, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(ply + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("ends early"), std::string::npos) << msg;
+  }
+  // And through a scene: at the filename line, naming the mesh file.
+  std::string path =
+      scene("<shape type=\"ply\">\n<string name=\"filename\" value=\"cut.ply\"/>\n</shape>");
+  expectError(path, lineOf("filename"), {"cut.ply", "ends early", "face"});
+}
+
+TEST_F(LoaderTest, PlyBadIndexAndAsciiLine) {
+  std::string bad = kQuadPlyAscii;
+  bad.replace(bad.find("4 0 1 2 3 7"), 11, "4 0 1 2 9 7");
+  write("bad.ply", bad);
+  std::string path =
+      scene("<shape type=\"ply\"><string name=\"filename\" value=\"bad.ply\"/></shape>");
+  expectError(path, lineOf("filename"),
+              {fmt::format("bad.ply:{}:", lineIn(bad, "4 0 1 2 9")), "vertex 9"});
+}
+
+TEST_F(LoaderTest, ObjOutOfRangeIndex) {
+  write("bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 2 7\n");
+  std::string path =
+      scene("<shape type=\"obj\">\n  <string name=\"filename\" value=\"bad.obj\"/>\n</shape>");
+  expectError(path, lineOf("filename"), {"bad.obj:5:", "vertex 7", "has 3"});
+}
+
+TEST_F(LoaderTest, ObjNonFiniteVertex) {
+  write("nan.obj", "v 0 0 0\nv 1 nan 0\nv 1 1 0\nf 1 2 3\n");
+  std::string path =
+      scene("<shape type=\"obj\"><string name=\"filename\" value=\"nan.obj\"/></shape>");
+  expectError(path, lineOf("filename"), {"nan.obj:2:", "'nan'", "finite"});
+}
+
+TEST_F(LoaderTest, MissingMeshFile) {
+  std::string path = scene(
+      "<shape type=\"obj\">\n\n  <string name=\"filename\" value=\"nowhere.obj\"/>\n</shape>");
+  expectError(path, lineOf("nowhere"), {"nowhere.obj", "not found"});
+}
+
+}  // namespace
+}  // namespace haze
