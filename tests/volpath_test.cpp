@@ -137,7 +137,7 @@ TEST(VolPath, SlabTransmittanceIsBeerLambertPerChannel) {
   s->shapes[1].areaLight = area.get();
   s->lights.push_back(area);
   auto integ = volpath(1);
-  auto img = test::renderStats(*s, *integ, 2048);
+  auto img = test::renderStats(*s, *integ, 16384);
   Color expected = Le * exp(sigmaT * -d);
   expectImageEquals(img, [&](int, int) { return expected; });
 }
