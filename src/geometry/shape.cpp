@@ -34,6 +34,12 @@ Shape::AreaSample Shape::sampleArea(Vec2 u, float uSel) const {
   Vec2 bc = sampleUniformTriangle(u);
   Vec3 p = a * bc.x + b * bc.y + c * (1.0f - bc.x - bc.y);
   Vec3 n = normalize(cross(b - a, c - a));
+  // Orient the normal as Accel::intersect does: the interpolated normal decides the side.
+  if (!mesh.normals.empty()) {
+    Vec3 ns = mesh.normals[idx[0]] * bc.x + mesh.normals[idx[1]] * bc.y +
+              mesh.normals[idx[2]] * (1.0f - bc.x - bc.y);
+    if (dot(ns, n) < 0) n = -n;
+  }
   return {p, n};
 }
 

@@ -29,7 +29,8 @@ Ray spawn(const SurfaceHit& hit, const Vec3& d) {
 }  // namespace
 
 Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo,
-                                      const Medium* medium, const SurfaceHit* hit, Rng& rng) const {
+                                      const Medium* medium, const SurfaceHit* hit,
+                                      const Frame* frame, Rng& rng) const {
   if (scene.lights.empty()) return Color(0.0f);
   size_t n = scene.lights.size();
   size_t idx = std::min(size_t(rng.next1D() * float(n)), n - 1);
@@ -44,8 +45,7 @@ Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const V
   Vec3 origin = p;
   const Medium* shadowMedium = medium;
   if (hit) {
-    Frame frame(hit->ns);
-    Vec3 woL = frame.toLocal(wo), wiL = frame.toLocal(ls.wi);
+    Vec3 woL = frame->toLocal(wo), wiL = frame->toLocal(ls.wi);
     f = hit->shape->bsdf->eval(woL, wiL, TransportMode::Radiance);
     // Reject light that would leak through the geometric surface.
     bool reflect = dot(ls.wi, hit->ng) * dot(wo, hit->ng) > 0;
@@ -92,7 +92,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 p = ray.at(ms.t);
       Vec3 wo = -ray.d;
-      L += beta * sampleDirect(scene, p, wo, medium, nullptr, rng);
+      L += beta * sampleDirect(scene, p, wo, medium, nullptr, nullptr, rng);
       PhaseSample ps = medium->phase().sample(wo, rng.next2D());
       if (ps.pdf <= 0) break;
       specular = false;
@@ -131,8 +131,8 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       ++depth;
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 wo = -ray.d;
-      if (!bsdf->isDelta()) L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, rng);
       Frame frame(hit.ns);
+      if (!bsdf->isDelta()) L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, rng);
       Vec3 woL = frame.toLocal(wo);
       BSDFSample bs;
       float uLobe = rng.next1D();

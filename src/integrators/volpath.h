@@ -15,9 +15,9 @@ class VolPathIntegrator final : public Integrator {
 
  private:
   // Direct light at a medium or surface vertex by light sampling, MIS-weighted against
-  // phase/BSDF sampling. bsdfFrame is null at medium vertices.
+  // phase/BSDF sampling. hit and its shading frame are null at medium vertices.
   Color sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo, const Medium* medium,
-                     const SurfaceHit* hit, Rng& rng) const;
+                     const SurfaceHit* hit, const Frame* frame, Rng& rng) const;
   int maxDepth_, rrDepth_;
   bool hideEmitters_;
 };

@@ -44,13 +44,15 @@ Ray Camera::generateRay(Vec2 filmPos) const {
   Ray r;
   if (kind_ == Kind::Perspective) {
     Vec3 dLocal = normalize(Vec3(-sx * tanX_, sy * tanY_, 1.0f));
-    Vec3 d = normalize(toWorld_.vector(dLocal));
+    Vec3 dWorld = toWorld_.vector(dLocal);
+    float len = length(dWorld);
+    Vec3 d = dWorld / len;
     Vec3 o = toWorld_.point({0, 0, 0});
     // Clip planes are distances along the camera's z axis.
-    float invZ = 1.0f / dLocal.z;
-    r.o = o + d * (near_ * invZ * length(toWorld_.vector(dLocal)));
+    float scale = len / dLocal.z;
+    r.o = o + d * (near_ * scale);
     r.d = d;
-    r.tMax = (far_ - near_) * invZ * length(toWorld_.vector(dLocal));
+    r.tMax = (far_ - near_) * scale;
   } else {
     Vec3 oLocal(-sx * tanX_, sy * tanY_, near_);
     Vec3 d = normalize(toWorld_.vector({0, 0, 1}));
