@@ -64,6 +64,17 @@ void expectColorNear(const Color& a, const Color& b, double tol, const std::stri
 
 // --- Fresnel ---
 
+// How many of a non-delta sample's pdf and three weight channels disagree (to 1e-4
+// relative) with pdf() and eval() / pdf() for the same directions.
+int sampleMismatches(const BSDF& bsdf, const Vec3& wo, const BSDFSample& s) {
+  float pdf = bsdf.pdf(wo, s.wi);
+  Color f = bsdf.eval(wo, s.wi, TransportMode::Radiance);
+  int bad = chi2::relDiff(s.pdf, pdf) > 1e-4 ? 1 : 0;
+  for (int c = 0; c < 3; ++c)
+    if (chi2::relDiff(s.weight[c], f[c] / pdf) > 1e-4) ++bad;
+  return bad;
+}
+
 TEST(Fresnel, DielectricMatchesReference) {
   for (float eta : {1.5f, 1.33f, 2.4f, 1.0f / 1.5f})
     for (int i = -200; i <= 200; ++i) {
@@ -177,11 +188,7 @@ TEST(DiffuseBSDF, SamplingMatchesPdfAndEnergy) {
     }
     ASSERT_FALSE(s.delta);
     ASSERT_FALSE(s.transmitted);
-    float pdf = bsdf.pdf(wo, s.wi);
-    Color f = bsdf.eval(wo, s.wi, TransportMode::Radiance);
-    if (chi2::relDiff(s.pdf, pdf) > 1e-4) ++bad;
-    for (int c = 0; c < 3; ++c)
-      if (chi2::relDiff(s.weight[c], f[c] / pdf) > 1e-4) ++bad;
+    bad += sampleMismatches(bsdf, wo, s);
     t.add(s.wi);
     for (int c = 0; c < 3; ++c) albedo[c].add(s.weight[c]);
   }
@@ -241,11 +248,7 @@ PlasticStats testPlastic(const PlasticBSDF& bsdf, const Vec3& wo, uint64_t seed,
       t.addOther();
       continue;
     }
-    float pdf = bsdf.pdf(wo, s.wi);
-    Color f = bsdf.eval(wo, s.wi, TransportMode::Radiance);
-    if (chi2::relDiff(s.pdf, pdf) > 1e-4) ++bad;
-    for (int c = 0; c < 3; ++c)
-      if (chi2::relDiff(s.weight[c], f[c] / pdf) > 1e-4) ++bad;
+    bad += sampleMismatches(bsdf, wo, s);
     t.add(s.wi);
   }
   EXPECT_EQ(bad, 0) << "pdf or weight of sample() disagrees with pdf() / eval()";
