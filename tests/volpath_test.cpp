@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "air_light.h"
 #include "integrators/render.h"
 #include "render_util.h"
 #include "scene_builders.h"
@@ -142,80 +143,13 @@ TEST(VolPath, SlabTransmittanceIsBeerLambertPerChannel) {
   expectImageEquals(img, [&](int, int) { return expected; });
 }
 
-// --- air light: point light in an infinite medium, single scattering ---
-// L(pixel) = integral_0^inf sigma_s p(theta(t)) exp(-sigma_t t) exp(-sigma_t d(t)) I / d(t)^2 dt
-// along each camera ray, evaluated by Gauss-Legendre quadrature after the substitution
-// t = t0 + h tan(phi) (h: closest distance of the ray to the light), which removes the
-// 1/d^2 peak; averaged over 3x3 Gauss points inside the pixel (box filter).
-double gaussLegendre(const std::function<double(double)>& f, double a, double b, int panels) {
-  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                              0.9061798459386640};
-  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                              0.4786286704993665, 0.2369268850561891};
-  double sum = 0, hw = (b - a) / panels;
-  for (int p = 0; p < panels; ++p) {
-    double lo = a + p * hw, mid = lo + 0.5 * hw;
-    for (int i = 0; i < 5; ++i) sum += w[i] * 0.5 * hw * f(mid + 0.5 * hw * x[i]);
-  }
-  return sum;
-}
-
+// --- air light: point light in an infinite medium, single scattering (air_light.h) ---
 TEST(VolPath, AirLightMatchesQuadrature) {
-  const Color sigmaS(0.30f, 0.20f, 0.10f), sigmaA(0.05f, 0.10f, 0.15f);
-  const Color I(5.0f, 4.0f, 3.0f);
-  // The light is outside the field of view, so every camera ray passes it at a distance
-  // of at least ~1 and the 1/d^2 of next-event estimation has finite variance (a light
-  // in view makes the variance of its pixel infinite, and the error bar meaningless).
-  const Vec3 lightPos(0.0f, 1.5f, 0.5f);
-  const float g = 0.4f;
-  const int W = 10, H = 8;
-  auto s = emptyScene(W, H);
-  auto m = addMedium(*s, sigmaA, sigmaS, g);
-  auto pl = std::make_shared<PointLight>(lightPos, I);
-  pl->medium = m.get();
-  s->lights.push_back(pl);
-  Transform toWorld = Transform::lookAt({0, 0, 0}, {0, 0, 1}, {0, 1, 0});
-  s->camera.emplace(Camera::Kind::Perspective, toWorld, W, H, 70.0f, 0.01f, 1e4f);
-  s->camera->medium = m.get();
-  s->finalize();
+  test::AirLight air;
   auto integ = volpath(2);
-  auto img = test::renderStats(*s, *integ, 4096);
-
-  const Color sigmaT = sigmaS + sigmaA;
-  auto radiance = [&](const Ray& ray) {
-    Color L;
-    Vec3 o = ray.o, d = ray.d;
-    double t0 = dot(lightPos - o, d);
-    double h = length(lightPos - (o + d * float(t0)));
-    double phiMin = std::atan2(-t0, h);
-    for (int c = 0; c < 3; ++c) {
-      auto f = [&](double phi) {
-        double t = t0 + h * std::tan(phi);
-        Vec3 x = o + d * float(t);
-        Vec3 toL = lightPos - x;
-        double dist = length(toL);
-        float ph = henyeyGreenstein(dot(-(toL / float(dist)), -d), g);
-        return sigmaS[c] * ph * std::exp(-sigmaT[c] * (t + dist)) * I[c] / h;
-      };
-      L[c] = float(gaussLegendre(f, phiMin, M_PI / 2 - 1e-9, 64));
-    }
-    return L;
-  };
-  const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
-  const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  auto img = test::renderStats(*air.scene, *integ, 4096);
   expectImageEquals(
-      img,
-      [&](int x, int y) {
-        Color sum;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) {
-            Ray r = s->camera->generateRay(
-                {float(x + 0.5 + 0.5 * gx[i]), float(y + 0.5 + 0.5 * gx[j])});
-            sum += radiance(r) * float(gw[i] * gw[j] / 4.0);
-          }
-        return sum;
-      },
-      2e-3f);
+      img, [&](int x, int y) { return air.pixel(x, y); }, 2e-3f);
 }
 
 // --- single scattering in a cube lit from above ---

@@ -1,4 +1,4 @@
-// haze: volumetric photon density estimation. `haze render`, `haze info`.
+// haze: volumetric photon density estimation. `haze render`, `haze info`, `haze diff`.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -32,6 +32,14 @@ int main(int argc, char** argv) {
   info->add_option("scene", infoScene, "scene file")->required();
   info->add_option("-D", infoDefines, "define $name (name=value)");
 
+  DiffArgs diffArgs;
+  auto* diff = app.add_subcommand("diff", "compare an image with a reference (RMSE, relMSE, bias)");
+  diff->add_option("image", diffArgs.image, "image to judge")->required();
+  diff->add_option("reference", diffArgs.reference, "reference image of the same size")->required();
+  diff->add_option("--mask", diffArgs.mask,
+                   "image of the same size; only pixels with a channel > 0 count");
+  diff->add_option("--json", diffArgs.jsonFile, "write the figures as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,6 +56,7 @@ int main(int argc, char** argv) {
       for (const auto& d : defines) addDefine(r.defines, d);
       return runRender(r);
     }
+    if (*diff) return runDiff(diffArgs);
     std::map<std::string, std::string> defs;
     for (const auto& d : infoDefines) addDefine(defs, d);
     return runInfo(infoScene, defs);

@@ -45,4 +45,10 @@ inline float rayEpsilon(const Vec3& p) {
   return 1e-4f * std::max(1.0f, m);
 }
 
+// Spawns a ray off a surface on the side of direction d.
+inline Ray spawnRay(const SurfaceHit& hit, const Vec3& d) {
+  float side = dot(d, hit.ng) > 0 ? 1.0f : -1.0f;
+  return {hit.p + hit.ng * (side * rayEpsilon(hit.p)), d, kInfinity};
+}
+
 }  // namespace haze

@@ -16,9 +16,10 @@ namespace haze {
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  // Samples per pixel one pass renders; a pass is the unit --time counts in.
-  virtual int samplesPerPass(const Scene& scene) const {
-    (void)scene;
+  // Samples per pixel one pass renders, given the samples per pixel asked for (the
+  // scene's or --spp); a pass is the unit --time counts in.
+  virtual int samplesPerPass(const Scene& scene, int spp) const {
+    (void)scene, (void)spp;
     return 1;
   }
   // Called before each pass (e.g. to trace the pass's photons); pass counts from 0.

@@ -15,8 +15,9 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   using Clock = std::chrono::steady_clock;
   const Camera& cam = *scene.camera;
   const int w = cam.width(), h = cam.height();
-  const int perPass = std::max(1, integrator.samplesPerPass(scene));
   bool timed = opt.timeLimit >= 0;
+  const int askedSpp = opt.spp > 0 ? opt.spp : scene.sampleCount;
+  const int perPass = std::max(1, integrator.samplesPerPass(scene, askedSpp));
   int targetSpp = opt.spp > 0 ? opt.spp : (timed ? -1 : scene.sampleCount);
   int maxPasses = targetSpp > 0 ? std::max(1, (targetSpp + perPass - 1) / perPass) : 1 << 30;
 

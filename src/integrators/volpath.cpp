@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/sampling.h"
+#include "integrators/direct_light.h"
 
 namespace haze {
 
@@ -20,51 +21,12 @@ std::vector<std::pair<std::string, std::string>> VolPathIntegrator::parameters()
           {"hideEmitters", hideEmitters_ ? "true" : "false"}};
 }
 
-namespace {
-// Spawns a ray off a surface on the side of direction d.
-Ray spawn(const SurfaceHit& hit, const Vec3& d) {
-  float side = dot(d, hit.ng) > 0 ? 1.0f : -1.0f;
-  return {hit.p + hit.ng * (side * rayEpsilon(hit.p)), d, kInfinity};
-}
-}  // namespace
-
 Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo,
                                       const Medium* medium, const SurfaceHit* hit,
                                       const Frame* frame, Rng& rng) const {
-  if (scene.lights.empty()) return Color(0.0f);
-  size_t n = scene.lights.size();
-  size_t idx = std::min(size_t(rng.next1D() * float(n)), n - 1);
-  const Light& light = *scene.lights[idx];
-  float selectPdf = 1.0f / float(n);
-  Vec2 u = rng.next2D();
-  LightSample ls = light.sampleLi(p, u, rng.next1D());
-  if (ls.pdf <= 0 || ls.Li.isBlack()) return Color(0.0f);
-
-  Color f;
-  float scatterPdf;
-  Vec3 origin = p;
-  const Medium* shadowMedium = medium;
-  if (hit) {
-    Vec3 woL = frame->toLocal(wo), wiL = frame->toLocal(ls.wi);
-    f = hit->shape->bsdf->eval(woL, wiL, TransportMode::Radiance);
-    // Reject light that would leak through the geometric surface.
-    bool reflect = dot(ls.wi, hit->ng) * dot(wo, hit->ng) > 0;
-    if ((reflect && wiL.z * woL.z < 0) || (!reflect && wiL.z * woL.z > 0)) return Color(0.0f);
-    scatterPdf = hit->shape->bsdf->pdf(woL, wiL);
-    Ray r = spawn(*hit, ls.wi);
-    origin = r.o;
-    shadowMedium = Scene::mediumAfter(*hit, ls.wi, medium);
-  } else {
-    float ph = medium->phase().eval(wo, ls.wi);
-    f = Color(ph);
-    scatterPdf = ph;
-  }
-  if (f.isBlack()) return Color(0.0f);
-  float dist = ls.dist < kInfinity ? ls.dist * (1.0f - 1e-4f) - rayEpsilon(origin) : kInfinity;
-  Color tr = scene.transmittance(origin, ls.wi, dist, shadowMedium, rng);
-  if (tr.isBlack()) return Color(0.0f);
-  float w = ls.delta ? 1.0f : powerHeuristic(ls.pdf * selectPdf, scatterPdf);
-  return f * tr * ls.Li * (w / (ls.pdf * selectPdf));
+  DirectSample ds = sampleDirectLight(scene, p, wo, medium, hit, frame, rng);
+  if (ds.value.isBlack()) return ds.value;
+  return ds.value * (ds.delta ? 1.0f : powerHeuristic(ds.lightPdf, ds.scatterPdf));
 }
 
 Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
@@ -125,7 +87,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       const BSDF* bsdf = hit.shape->bsdf;
       if (!bsdf) {  // index-matched boundary: cross it without scattering
         medium = Scene::mediumAfter(hit, ray.d, medium);
-        ray = spawn(hit, ray.d);
+        ray = spawnRay(hit, ray.d);
         continue;
       }
       ++depth;
@@ -146,7 +108,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       prevPdf = bs.pdf;
       prevP = hit.p;
       medium = Scene::mediumAfter(hit, wi, medium);
-      ray = spawn(hit, wi);
+      ray = spawnRay(hit, wi);
     }
     if (depth >= rrDepth_) {
       float q = std::min(beta.maxValue(), 0.95f);

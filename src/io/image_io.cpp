@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -19,6 +20,52 @@ std::string lowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext;
+}
+
+// Portable float map: "PF", width height, scale (negative: little endian), then rows of
+// RGB float32 from the bottom row up. This OpenImageIO build cannot write it.
+bool writePfm(const std::string& path, const Image& img) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  std::fprintf(f, "PF\n%d %d\n-1.0\n", img.width, img.height);
+  bool ok = true;
+  for (int y = img.height - 1; y >= 0 && ok; --y)
+    ok = std::fwrite(&img.pixels[size_t(y) * size_t(img.width)], sizeof(Color), size_t(img.width),
+                     f) == size_t(img.width);
+  return std::fclose(f) == 0 && ok;
+}
+
+Image readPfm(const std::string& path) {
+  auto bad = [&](const std::string& what) {
+    return InputError(fmt::format("cannot read image '{}': {}", path, what));
+  };
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw bad("cannot open it");
+  char magic[3] = {0, 0, 0};
+  int w = 0, h = 0;
+  float scale = 0;
+  bool header = std::fscanf(f, "%2s %d %d %f", magic, &w, &h, &scale) == 4 && std::fgetc(f) != EOF;
+  int channels = std::string(magic) == "PF" ? 3 : (std::string(magic) == "Pf" ? 1 : 0);
+  if (!header || channels == 0 || w <= 0 || h <= 0 || w > (1 << 16) || h > (1 << 16) ||
+      !(scale < 0)) {
+    std::fclose(f);
+    throw bad("not a little-endian PFM file");
+  }
+  std::vector<float> data(size_t(w) * size_t(h) * size_t(channels));
+  size_t got = std::fread(data.data(), sizeof(float), data.size(), f);
+  std::fclose(f);
+  if (got != data.size()) throw bad("the file is shorter than its header says");
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.pixels.resize(size_t(w) * size_t(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float* px = &data[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * size_t(channels)];
+      img.pixels[size_t(y) * size_t(w) + size_t(x)] =
+          channels == 3 ? Color(px[0], px[1], px[2]) : Color(px[0]);
+    }
+  return img;
 }
 
 float srgbEncode(float v) {
@@ -45,6 +92,15 @@ void writeImage(const std::string& path, const Image& img) {
   fs::path p(path);
   fs::path tmp = p.parent_path() / fmt::format(".{}.tmp{}{}", p.stem().string(), int(getpid()),
                                                p.extension().string());
+  if (ext == ".pfm") {
+    if (!writePfm(tmp.string(), img)) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("cannot write '{}'", path));
+    }
+    fs::rename(tmp, p);
+    return;
+  }
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.string());
   if (!out) throw std::runtime_error(fmt::format("cannot create a writer for '{}'", path));
   bool ldr = ext == ".png";
@@ -72,6 +128,7 @@ void writeImage(const std::string& path, const Image& img) {
 }
 
 Image readImage(const std::string& path) {
+  if (lowerExtension(path) == ".pfm") return readPfm(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(fmt::format("cannot read image '{}': {}", path, OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();

@@ -165,7 +165,7 @@ EmissionSample AreaLight::sampleEmission(Vec2 uPos, Vec2 uDir, float uSel) const
   Shape::AreaSample a = shape_->sampleArea(uPos, uSel);
   Vec3 local = sampleCosineHemisphere(uDir);
   Vec3 d = Frame(a.n).toWorld(local);
-  return {{a.p, d}, L_ * (kPi * shape_->area())};
+  return {{a.p, d}, L_ * (kPi * shape_->area()), a.n};
 }
 Color AreaLight::power() const { return L_ * (kPi * shape_->area()); }
 std::string AreaLight::describe() const {

@@ -23,6 +23,7 @@ struct LightSample {
 struct EmissionSample {
   Ray ray;
   Color weight;  // emitted flux carried by this sample: Le cos / (pdf_pos pdf_dir)
+  Vec3 n{0.0f};  // surface normal at the origin (area lights), zero otherwise
 };
 
 class Light {

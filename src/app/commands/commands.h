@@ -20,8 +20,17 @@ struct RenderArgs {
   bool quiet = false;
 };
 
+struct DiffArgs {
+  std::string image, reference;
+  std::string mask;      // empty: every pixel counts
+  std::string jsonFile;  // empty: no JSON
+};
+
 int runRender(const RenderArgs& args);
 int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines);
+// Prints the error figures of args.image against args.reference; throws InputError on an
+// unreadable image, a size mismatch or an unwritable JSON file.
+int runDiff(const DiffArgs& args);
 
 // Parses "name=value" into defines; throws InputError on a malformed one.
 void addDefine(std::map<std::string, std::string>& defines, const std::string& nameValue);

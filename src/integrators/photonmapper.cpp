@@ -1,0 +1,236 @@
+#include "integrators/photonmapper.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/log.h"
+#include "integrators/direct_light.h"
+#include "photons/estimate.h"
+
+namespace haze {
+
+PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props) {
+  auto count = [&](const char* name) {
+    return uint64_t(props.getIntInRange(name, 250000, 0, 1 << 30));
+  };
+  wanted_[kGlobalMap] = count("globalPhotons");
+  wanted_[kCausticMap] = count("causticPhotons");
+  wanted_[kVolumeMap] = count("volumePhotons");
+  directSamples_ = props.getIntInRange("directSamples", 16, 0, 1 << 16);
+  glossySamples_ = props.getIntInRange("glossySamples", 32, 0, 1 << 16);
+  maxDepth_ = props.getIntInRange("maxDepth", -1, -1, 1 << 20);
+  rrDepth_ = props.getIntInRange("rrDepth", 5, 1, 1 << 20);
+  globalRadiusFrac_ = props.getFloatInRange("globalLookupRadius", 0.05f, 0, 1e6f, true);
+  causticRadiusFrac_ = props.getFloatInRange("causticLookupRadius", 0.0125f, 0, 1e6f, true);
+  lookupSize_ = props.getIntInRange("lookupSize", 120, 2, 1 << 16);
+  hideEmitters_ = props.getBool("hideEmitters", false);
+  volumeEstimate_ = props.getEnum("volumeEstimate", "march", {"march"});
+  stepParam_ = props.getFloatInRange("stepSize", 0, 0, 1e30f);
+  volumeLookupSize_ = props.getIntInRange("volumeLookupSize", 120, 2, 1 << 16);
+  volumeRadiusFrac_ = props.getFloatInRange("volumeLookupRadius", 0, 0, 1e6f);
+  sampledDirect_ = props.getEnum("volumeDirect", "photons", {"photons", "sampled"}) == "sampled";
+  props.ignore({"granularity"}, "haze sizes its photon batches itself");
+  props.ignore({"maxSpecularDepth"}, "specular chains end by maxDepth and Russian roulette");
+  props.checkAllUsed();
+}
+
+std::vector<std::pair<std::string, std::string>> PhotonMapperIntegrator::parameters() const {
+  auto i = [](auto v) { return fmt::format("{}", v); };
+  return {{"globalPhotons", i(wanted_[kGlobalMap])},
+          {"causticPhotons", i(wanted_[kCausticMap])},
+          {"volumePhotons", i(wanted_[kVolumeMap])},
+          {"directSamples", i(directSamples_)},
+          {"glossySamples", i(glossySamples_)},
+          {"maxDepth", i(maxDepth_)},
+          {"rrDepth", i(rrDepth_)},
+          {"globalLookupRadius", i(globalRadiusFrac_)},
+          {"causticLookupRadius", i(causticRadiusFrac_)},
+          {"lookupSize", i(lookupSize_)},
+          {"hideEmitters", hideEmitters_ ? "true" : "false"},
+          {"volumeEstimate", volumeEstimate_},
+          {"stepSize", stepParam_ > 0 ? i(stepParam_) : "0 (automatic)"},
+          {"volumeLookupSize", i(volumeLookupSize_)},
+          {"volumeLookupRadius", volumeRadiusFrac_ > 0 ? i(volumeRadiusFrac_) : "0 (unbounded)"},
+          {"volumeDirect", sampledDirect_ ? "sampled" : "photons"}};
+}
+
+std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics() const {
+  return {{"photonPaths", double(emitted_)},
+          {"globalPhotons", double(photons_.maps[kGlobalMap].size())},
+          {"causticPhotons", double(photons_.maps[kCausticMap].size())},
+          {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
+          {"bytesPerPhoton", double(sizeof(Photon))},
+          {"photonTraceSeconds", traceSeconds_},
+          {"kdBuildSeconds", buildSeconds_},
+          {"stepSize", step_}};
+}
+
+int PhotonMapperIntegrator::samplesPerPass(const Scene&, int spp) const { return spp; }
+
+void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t seed) {
+  PhotonTracerSettings s;
+  s.wanted = wanted_;
+  s.maxDepth = maxDepth_;
+  s.rrDepth = rrDepth_;
+  s.skipDirectVolume = sampledDirect_;
+  s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
+  if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
+  photons_ = tracePhotons(scene, s);
+  emitted_ += photons_.emittedPaths;
+  traceSeconds_ += photons_.traceSeconds;
+  buildSeconds_ += photons_.buildSeconds;
+  ++passes_;
+  if (pass == 0) {
+    for (int m = 0; m < kMapKinds; ++m)
+      if (s.wanted[m] > 0 && !photons_.full[m])
+        logWarning(fmt::format(
+            "photonmapper: the {} map holds {} of the {} photons asked for when tracing "
+            "stopped after {} photon paths (it fills too slowly to reach its count within the "
+            "cap); its power is divided by all {} paths",
+            mapName(m), photons_.maps[m].size(), s.wanted[m], photons_.emittedPaths,
+            photons_.emittedPaths));
+  }
+
+  float mfp = kInfinity;  // the smallest mean free path among the media
+  for (const auto& m : scene.media) {
+    float st = m->sigmaT(Vec3(0.0f)).maxValue();
+    if (st > 0) mfp = std::min(mfp, 1.0f / st);
+  }
+  // The scene's bounding radius; a scene of media alone (no shapes) takes ten mean free
+  // paths as its scale.
+  float R = scene.bounds.boundingRadius();
+  if (!(R > 0)) R = mfp < kInfinity ? 10.0f * mfp : 1.0f;
+  globalRadius_ = globalRadiusFrac_ * R;
+  causticRadius_ = causticRadiusFrac_ * R;
+  volumeRadius_ = volumeRadiusFrac_ > 0 ? volumeRadiusFrac_ * R : kInfinity;
+  if (stepParam_ > 0) {
+    step_ = stepParam_;
+  } else {
+    // Automatic step: about one kernel radius (the median distance to the k-th nearest
+    // volume photon, at 256 photons spread over the map), so consecutive queries share
+    // few photons, but at most half the smallest mean free path; kept within
+    // [R / 1000, R / 10] of the scene's bounding radius R.
+    float step = 0.5f * mfp;
+    const PhotonMap& vm = photons_.maps[kVolumeMap];
+    if (vm.size() > size_t(volumeLookupSize_)) {
+      std::vector<float> radii;
+      KnnResult res;
+      for (size_t i = 0; i < 256; ++i) {
+        vm.knn(vm[i * vm.size() / 256].p, volumeLookupSize_, volumeRadius_ * volumeRadius_, res);
+        radii.push_back(std::sqrt(res.radius2));
+      }
+      std::nth_element(radii.begin(), radii.begin() + 128, radii.end());
+      step = std::min(step, radii[128]);
+    }
+    step_ = std::clamp(step, R * 1e-3f, R * 0.1f);
+  }
+}
+
+Color PhotonMapperIntegrator::volumeEstimate(const Medium& medium, const Vec3& x,
+                                             const Vec3& wo) const {
+  thread_local KnnResult scratch;
+  return volumeRadianceEstimate(photons_.maps[kVolumeMap], medium.phase(), x, wo, volumeLookupSize_,
+                                volumeRadius_ * volumeRadius_, scratch);
+}
+
+Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tMax,
+                                    const Medium& medium, Rng& rng) const {
+  // Riemann sum of the volume rendering equation's in-scattering integral with a
+  // jittered start (the seed's ray-marching estimate): unbiased for the integral of
+  // Tr(x, x_t) [sigma_s L_i](x_t) over [0, tMax) given the estimates at the points.
+  Color sum(0.0f);
+  const float dt = step_;
+  const bool infinite = !(tMax < kInfinity);
+  const Vec3 wo = -ray.d;
+  for (float t = rng.next1D() * dt; t < tMax; t += dt) {
+    Color tr = medium.transmittance(ray, t, rng);
+    if (infinite && tr.maxValue() < 1e-4f) break;  // the rest is negligible
+    Vec3 x = ray.at(t);
+    Color est = volumeEstimate(medium, x, wo);
+    if (sampledDirect_) {
+      DirectSample ds = sampleDirectLight(scene, x, wo, &medium, nullptr, nullptr, rng);
+      est += medium.sigmaS(x) * ds.value;
+    }
+    sum += tr * est;
+  }
+  return sum * dt;
+}
+
+Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit& hit,
+                                            const Frame& frame, const Vec3& wo,
+                                            const Medium* medium, Rng& rng) const {
+  if (directSamples_ == 0) return Color(0.0f);
+  Color sum(0.0f);
+  for (int i = 0; i < directSamples_; ++i)
+    sum += sampleDirectLight(scene, hit.p, wo, medium, &hit, &frame, rng).value;
+  return sum / float(directSamples_);
+}
+
+Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
+  Color L(0.0f), beta(1.0f);
+  Ray ray = cameraRay;
+  const Medium* medium = scene.camera->medium;
+  int depth = 0;  // specular bounces so far
+  for (int guard = 0; guard < 10000; ++guard) {
+    SurfaceHit hit;
+    bool found = scene.intersect(ray, hit);
+    float tMax = found ? hit.t : kInfinity;
+    if (medium) {
+      L += beta * march(scene, ray, tMax, *medium, rng);
+      beta *= medium->transmittance(ray, tMax, rng);
+      if (beta.isBlack()) break;
+    }
+    if (!found) {
+      if (scene.environment && !(hideEmitters_ && depth == 0))
+        L += beta * scene.environment->Le({}, -ray.d);
+      break;
+    }
+    if (hit.shape->areaLight && !(hideEmitters_ && depth == 0))
+      L += beta * hit.shape->areaLight->Le(hit.ng, -ray.d);
+    const BSDF* bsdf = hit.shape->bsdf;
+    if (!bsdf) {  // index-matched boundary
+      medium = Scene::mediumAfter(hit, ray.d, medium);
+      ray = spawnRay(hit, ray.d);
+      continue;
+    }
+    Vec3 wo = -ray.d;
+    Frame frame(hit.ns);
+    if (bsdf->hasDiffuse()) {
+      // The non-delta part ends the path: direct light by sampling, caustics and the
+      // rest of the indirect light from the photon maps, read directly (no final
+      // gather).
+      Color Ls = directSurface(scene, hit, frame, wo, medium, rng);
+      thread_local KnnResult scratch;
+      Ls += surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, hit, frame, wo, lookupSize_,
+                                    causticRadius_ * causticRadius_, scratch);
+      Ls += surfaceRadianceEstimate(photons_.maps[kGlobalMap], *bsdf, hit, frame, wo, lookupSize_,
+                                    globalRadius_ * globalRadius_, scratch);
+      L += beta * Ls;
+    }
+    // Delta lobes continue the path; a sampled non-delta lobe was accounted for above.
+    if (maxDepth_ >= 0 && depth + 2 > maxDepth_) break;
+    BSDFSample bs;
+    float uLobe = rng.next1D();
+    if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, TransportMode::Radiance, bs) ||
+        !bs.delta)
+      break;
+    Vec3 wi = frame.toWorld(bs.wi);
+    bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
+    if (reflect == bs.transmitted) break;
+    beta *= bs.weight;
+    if (beta.isBlack()) break;
+    ++depth;
+    medium = Scene::mediumAfter(hit, wi, medium);
+    ray = spawnRay(hit, wi);
+    if (depth >= rrDepth_) {
+      float q = std::min(beta.maxValue(), 0.95f);
+      if (rng.next1D() >= q) break;
+      beta = beta / q;
+    }
+  }
+  return L;
+}
+
+}  // namespace haze

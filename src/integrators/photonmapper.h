@@ -1,0 +1,51 @@
+// Volumetric photon mapping (Jensen & Christensen 1998): photons traced from the lights
+// into global, caustic and volume maps each pass, then camera rays that march through
+// media estimating in-scattered radiance from the volume photons and read the surface
+// maps at the first diffuse surface.
+#pragma once
+#include <memory>
+
+#include "integrators/integrator.h"
+#include "photons/photon_tracer.h"
+
+namespace haze {
+
+class PhotonMapperIntegrator final : public Integrator {
+ public:
+  explicit PhotonMapperIntegrator(const Properties& props);
+  // A pass renders every sample of the image with one photon set.
+  int samplesPerPass(const Scene& scene, int spp) const override;
+  void beginPass(const Scene& scene, int pass, uint64_t seed) override;
+  Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
+  std::string name() const override { return "photonmapper"; }
+  std::vector<std::pair<std::string, std::string>> parameters() const override;
+  std::vector<std::pair<std::string, double>> statistics() const override;
+
+  // The photon maps of the current pass (tests read them).
+  const PhotonTracingResult& photons() const { return photons_; }
+  float stepSize() const { return step_; }
+
+  // sigma_s L_i(x, wo) from this pass's volume photons (volumeRadianceEstimate).
+  Color volumeEstimate(const Medium& medium, const Vec3& x, const Vec3& wo) const;
+
+ private:
+  Color march(const Scene& scene, const Ray& ray, float tMax, const Medium& medium, Rng& rng) const;
+  Color directSurface(const Scene& scene, const SurfaceHit& hit, const Frame& frame, const Vec3& wo,
+                      const Medium* medium, Rng& rng) const;
+
+  // Parameters.
+  std::array<uint64_t, kMapKinds> wanted_;
+  int directSamples_, glossySamples_, maxDepth_, rrDepth_, lookupSize_, volumeLookupSize_;
+  float globalRadiusFrac_, causticRadiusFrac_, volumeRadiusFrac_, stepParam_;
+  bool hideEmitters_, sampledDirect_;
+  std::string volumeEstimate_;
+  // Per pass.
+  PhotonTracingResult photons_;
+  float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0;
+  // Totals over passes.
+  uint64_t emitted_ = 0;
+  double traceSeconds_ = 0, buildSeconds_ = 0;
+  int passes_ = 0;
+};
+
+}  // namespace haze

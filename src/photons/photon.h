@@ -1,0 +1,69 @@
+// The stored photon: position, power and incident direction in 32 bytes.
+//
+// Power convention (DESIGN.md, fixed here once): a photon stored at a medium collision
+// carries the path throughput before the collision times the collision's albedo
+// weight (MediumSample::weight: sigma_s Tr / pdf), so that
+//     sigma_s(x) L_i(x, w) ~= sum_p p(w, w_p) Phi_p K3(x - x_p);
+// a photon stored at a surface carries the flux arriving there, so that
+//     L_r(x, w) ~= sum_p f_r(w, w_p) Phi_p K2(x - x_p).
+// Phi is already divided by the number of emitted photon paths.
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "core/color.h"
+#include "core/vec.h"
+
+namespace haze {
+
+// Octahedral encoding of a unit vector in two 16-bit integers (Meyer et al. 2010,
+// "On floating-point normal vectors"); the angular error is below 1e-4 rad.
+struct OctDirection {
+  uint16_t u = 0, v = 0;
+
+  static OctDirection encode(const Vec3& d) {
+    float l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+    float x = d.x / l1, y = d.y / l1;
+    if (d.z < 0) {
+      float ox = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
+      float oy = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
+      x = ox, y = oy;
+    }
+    auto q = [](float f) {
+      float s = std::fmin(std::fmax(f, -1.0f), 1.0f) * 0.5f + 0.5f;
+      return uint16_t(std::lround(s * 65535.0f));
+    };
+    return {q(x), q(y)};
+  }
+  Vec3 decode() const {
+    float x = float(u) * (2.0f / 65535.0f) - 1.0f;
+    float y = float(v) * (2.0f / 65535.0f) - 1.0f;
+    float z = 1.0f - std::abs(x) - std::abs(y);
+    if (z < 0) {
+      float ox = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
+      float oy = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
+      x = ox, y = oy;
+    }
+    return normalize(Vec3(x, y, z));
+  }
+};
+
+struct Photon {
+  Vec3 p;               // position
+  Color power;          // flux (see the convention above)
+  OctDirection wi;      // unit direction toward where the photon came from
+  uint8_t axis = 0;     // kd-tree split axis of the node this photon is (set by build)
+  uint8_t depth = 0;    // scattering events on the light path before this one
+  uint16_t unused = 0;  // keeps the record at 32 bytes, 4-byte aligned
+
+  Photon() = default;
+  Photon(const Vec3& pos, const Vec3& dirToLight, const Color& phi, int pathDepth)
+      : p(pos),
+        power(phi),
+        wi(OctDirection::encode(dirToLight)),
+        depth(uint8_t(pathDepth > 255 ? 255 : pathDepth)) {}
+  Vec3 direction() const { return wi.decode(); }
+};
+static_assert(sizeof(Photon) == 32, "a photon is stored in 32 bytes");
+
+}  // namespace haze

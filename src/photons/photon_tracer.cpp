@@ -1,0 +1,264 @@
+#include "photons/photon_tracer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace haze {
+
+const char* mapName(int kind) {
+  switch (kind) {
+    case kGlobalMap:
+      return "global";
+    case kCausticMap:
+      return "caustic";
+    default:
+      return "volume";
+  }
+}
+
+PhotonEmitter::PhotonEmitter(const Scene& scene) : scene_(scene) {
+  float sum = 0;
+  for (const auto& light : scene.lights) {
+    float p = std::max(0.0f, light->power().average());
+    sum += std::isfinite(p) ? p : 0.0f;
+    cdf_.push_back(sum);
+  }
+  totalPower_ = sum;
+}
+
+namespace {
+// Whether a photon stored after `depth` earlier events can still contribute to a path
+// of at most maxDepth segments: the eye path adds the gather vertex and the eye, so the
+// light path to this vertex may have at most maxDepth - 1 vertices after the light.
+bool depthAllows(int depth, int maxDepth) { return maxDepth < 0 || depth + 2 <= maxDepth; }
+}  // namespace
+
+void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t index,
+                              PhotonPathOutput& out) const {
+  if (totalPower_ <= 0) return;
+  Rng rng(mixSeed(settings.seed, index, 0x70686f746f6e73ULL));
+  // Pick a light in proportion to its power.
+  float u = rng.next1D() * totalPower_;
+  size_t li = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), u) - cdf_.begin());
+  li = std::min(li, cdf_.size() - 1);
+  while (li > 0 && cdf_[li] == cdf_[li - 1]) --li;  // never a zero-power light
+  float pLight = (cdf_[li] - (li > 0 ? cdf_[li - 1] : 0.0f)) / totalPower_;
+  if (pLight <= 0) return;
+  const Light& light = *scene_.lights[li];
+  Vec2 uPos = rng.next2D(), uDir = rng.next2D();
+  EmissionSample es = light.sampleEmission(uPos, uDir, rng.next1D());
+  Color beta = es.weight / pLight;
+  if (beta.isBlack() || !beta.isFinite()) return;
+  Ray ray = es.ray;
+  if (lengthSquared(es.n) > 0) {
+    float side = dot(ray.d, es.n) > 0 ? 1.0f : -1.0f;
+    ray.o += es.n * (side * rayEpsilon(ray.o));
+  }
+  const Medium* medium = light.medium;
+  const bool wantGlobal = settings.wanted[kGlobalMap] > 0;
+  const bool wantCaustic = settings.wanted[kCausticMap] > 0;
+  const bool wantVolume = settings.wanted[kVolumeMap] > 0;
+  const float beta0 = beta.maxValue();
+  int depth = 0;            // scattering events so far (null boundaries do not count)
+  bool allSpecular = true;  // every event so far was a specular one
+
+  for (int guard = 0; guard < (1 << 16); ++guard) {
+    SurfaceHit hit;
+    bool found = scene_.intersect(ray, hit);
+    float tMax = found ? hit.t : kInfinity;
+    Color eventWeight;  // the factor this event's scattering multiplies beta by
+    bool mediumEvent = false;
+    if (medium) {
+      MediumSample ms = medium->sampleDistance(ray, tMax, rng);
+      if (ms.scattered) {
+        Vec3 p = ray.at(ms.t);
+        // Stored power: throughput before the collision times the collision weight.
+        Color stored = beta * ms.weight;
+        if (wantVolume && depthAllows(depth, settings.maxDepth) &&
+            !(settings.skipDirectVolume && depth == 0))
+          out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth);
+        ++depth;
+        allSpecular = false;
+        if (!depthAllows(depth, settings.maxDepth)) break;
+        PhaseSample ps = medium->phase().sample(-ray.d, rng.next2D());
+        if (ps.pdf <= 0) break;
+        eventWeight = ms.weight;  // the phase function is sampled exactly: weight 1
+        ray = {p, ps.wi, kInfinity};
+        mediumEvent = true;
+      } else {
+        beta *= ms.weight;
+        if (beta.isBlack()) break;
+      }
+    }
+    if (!mediumEvent) {
+      if (!found) break;
+      const BSDF* bsdf = hit.shape->bsdf;
+      if (!bsdf) {  // index-matched boundary
+        medium = Scene::mediumAfter(hit, ray.d, medium);
+        ray = spawnRay(hit, ray.d);
+        continue;
+      }
+      Vec3 wo = -ray.d;  // toward where the photon came from
+      if (bsdf->hasDiffuse() && depth > 0 && depthAllows(depth, settings.maxDepth)) {
+        // Direct photons are left out: the renderer samples direct light.
+        if (allSpecular) {
+          if (wantCaustic) out.photons[kCausticMap].emplace_back(hit.p, wo, beta, depth);
+        } else if (wantGlobal) {
+          out.photons[kGlobalMap].emplace_back(hit.p, wo, beta, depth);
+        }
+      }
+      ++depth;
+      if (!depthAllows(depth, settings.maxDepth)) break;
+      Frame frame(hit.ns);
+      BSDFSample bs;
+      float uLobe = rng.next1D();
+      if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, TransportMode::Importance, bs))
+        break;
+      Vec3 wi = frame.toWorld(bs.wi);
+      bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
+      if (reflect == bs.transmitted) break;  // shading normal disagrees with geometry
+      allSpecular = allSpecular && bs.delta;
+      eventWeight = bs.weight;
+      medium = Scene::mediumAfter(hit, wi, medium);
+      ray = spawnRay(hit, wi);
+    }
+    // The event's albedo decides survival (Jensen 1996), so photons keep their power
+    // in grey media and on grey surfaces: P(survive) = min(1, |beta w| / |beta|).
+    {
+      Color next = beta * eventWeight;
+      float q = std::min(1.0f, next.maxValue() / beta.maxValue());
+      if (!(q > 0) || rng.next1D() >= q) break;
+      beta = next / q;
+    }
+    // Russian roulette on the throughput after rrDepth events.
+    if (depth >= settings.rrDepth) {
+      float q = std::min(beta.maxValue() / beta0, 0.95f);
+      if (!(q > 0) || rng.next1D() >= q) break;
+      beta = beta / q;
+    }
+  }
+}
+
+PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings& settings) {
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  PhotonTracingResult result;
+  PhotonEmitter emitter(scene);
+  uint64_t totalWanted = 0;
+  for (uint64_t w : settings.wanted) totalWanted += w;
+  std::array<std::vector<Photon>, kMapKinds> collected;
+  std::array<bool, kMapKinds> done{};
+  for (int m = 0; m < kMapKinds; ++m) done[m] = settings.wanted[m] == 0;
+  const uint64_t maxPaths = settings.maxPaths
+                                ? settings.maxPaths
+                                : std::max<uint64_t>(uint64_t(1) << 20, 16 * totalWanted);
+  const uint64_t chunk = 4096;
+  uint64_t next = 0;  // paths traced so far
+  bool stoppedEarly = false;
+
+  auto allDone = [&] { return std::all_of(done.begin(), done.end(), [](bool d) { return d; }); };
+  while (emitter.hasLights() && !allDone() && next < maxPaths) {
+    // Size the round from the fill rates so far.
+    uint64_t nPaths = 16384;
+    if (next > 0) {
+      nPaths = 0;
+      for (int m = 0; m < kMapKinds; ++m) {
+        if (done[m]) continue;
+        uint64_t have = collected[m].size();
+        uint64_t need =
+            have == 0
+                ? next
+                : uint64_t(double(settings.wanted[m] - have) * double(next) / double(have) * 1.05);
+        nPaths = std::max(nPaths, need + chunk);
+      }
+      nPaths = std::min<uint64_t>(nPaths, uint64_t(1) << 22);
+    }
+    nPaths = std::min(nPaths, maxPaths - next);
+    uint64_t nChunks = (nPaths + chunk - 1) / chunk;
+    struct ChunkOut {
+      std::array<std::vector<Photon>, kMapKinds> photons;
+      std::array<std::vector<uint32_t>, kMapKinds> pathEnd;  // photons after each path
+    };
+    std::vector<ChunkOut> outs(nChunks);
+    const uint64_t base = next;
+    tbb::parallel_for(uint64_t(0), nChunks, [&](uint64_t c) {
+      ChunkOut& o = outs[c];
+      uint64_t first = base + c * chunk, last = std::min(base + nPaths, first + chunk);
+      PhotonPathOutput path;
+      for (int m = 0; m < kMapKinds; ++m) o.pathEnd[m].reserve(last - first);
+      for (uint64_t i = first; i < last; ++i) {
+        for (auto& v : path.photons) v.clear();
+        emitter.tracePath(settings, i, path);
+        for (int m = 0; m < kMapKinds; ++m) {
+          o.photons[m].insert(o.photons[m].end(), path.photons[m].begin(), path.photons[m].end());
+          o.pathEnd[m].push_back(uint32_t(o.photons[m].size()));
+        }
+      }
+    });
+    // Merge in path order: a map takes whole paths until it holds its count.
+    for (uint64_t c = 0; c < nChunks; ++c) {
+      uint64_t first = base + c * chunk;
+      for (int m = 0; m < kMapKinds; ++m) {
+        if (done[m]) continue;
+        const auto& ph = outs[c].photons[m];
+        const auto& ends = outs[c].pathEnd[m];
+        uint64_t have = collected[m].size(), wanted = settings.wanted[m];
+        size_t take = ph.size(), paths = ends.size();
+        if (have + ph.size() >= wanted) {
+          size_t j = size_t(std::lower_bound(ends.begin(), ends.end(), uint32_t(wanted - have)) -
+                            ends.begin());
+          take = ends[j];
+          paths = j + 1;
+          done[m] = true;
+          result.full[m] = true;
+        }
+        collected[m].insert(collected[m].end(), ph.begin(), ph.begin() + ptrdiff_t(take));
+        result.paths[m] = first + paths;
+      }
+      outs[c] = ChunkOut();
+    }
+    next = base + nPaths;
+    // Give up on maps that cannot fill within the cap: empty after 2^16 paths while
+    // the others are full, or projected to need more paths than the cap.
+    for (int m = 0; m < kMapKinds; ++m) {
+      if (done[m]) continue;
+      uint64_t have = collected[m].size();
+      bool othersDone = true;
+      for (int o = 0; o < kMapKinds; ++o) othersDone = othersDone && (o == m || done[o]);
+      double projected = have ? double(settings.wanted[m]) * double(next) / double(have) : 1e300;
+      if ((have == 0 && othersDone && next >= (uint64_t(1) << 16)) || projected > 1.5 * maxPaths) {
+        done[m] = true;
+        stoppedEarly = true;
+      }
+    }
+  }
+  result.emittedPaths = next;
+  for (int m = 0; m < kMapKinds; ++m) {
+    if (settings.wanted[m] > 0 && !result.full[m]) {
+      result.paths[m] = next;
+      result.capped = true;
+    }
+  }
+  (void)stoppedEarly;
+  // Divide by the number of paths each map was traced from.
+  for (int m = 0; m < kMapKinds; ++m) {
+    auto& ph = collected[m];
+    if (ph.empty()) continue;
+    float inv = 1.0f / float(result.paths[m]);
+    tbb::parallel_for(size_t(0), ph.size(), [&](size_t i) { ph[i].power *= inv; });
+  }
+  auto t1 = Clock::now();
+  for (int m = 0; m < kMapKinds; ++m) result.maps[m] = PhotonMap(std::move(collected[m]));
+  tbb::parallel_invoke([&] { result.maps[0].build(); }, [&] { result.maps[1].build(); },
+                       [&] { result.maps[2].build(); });
+  auto t2 = Clock::now();
+  result.traceSeconds = std::chrono::duration<double>(t1 - t0).count();
+  result.buildSeconds = std::chrono::duration<double>(t2 - t1).count();
+  return result;
+}
+
+}  // namespace haze

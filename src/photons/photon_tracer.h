@@ -1,0 +1,65 @@
+// Photon tracing (the seed's tracePhoton, with media): paths from the lights through
+// surfaces and media, stored into the global (surface), caustic and volume maps.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "photons/photon_map.h"
+#include "scene/scene.h"
+
+namespace haze {
+
+enum MapKind { kGlobalMap = 0, kCausticMap = 1, kVolumeMap = 2, kMapKinds = 3 };
+const char* mapName(int kind);
+
+struct PhotonTracerSettings {
+  // Photons wanted in each map (0: the map is not built).
+  std::array<uint64_t, kMapKinds> wanted{0, 0, 0};
+  int maxDepth = -1;  // longest light path stored, in Mitsuba's path length; -1: no limit
+  int rrDepth = 5;    // Russian roulette on the throughput from this many events on
+  // Leave out volume photons whose light path scattered nowhere before (the
+  // single-scattered light the renderer samples directly); photons that reached the
+  // medium through a specular surface are kept.
+  bool skipDirectVolume = false;
+  uint64_t seed = 0;
+  // Tracing gives up on maps that are not full after this many paths (0: a default of
+  // 16 paths per wanted photon, at least 2^20).
+  uint64_t maxPaths = 0;
+};
+
+struct PhotonTracingResult {
+  std::array<PhotonMap, kMapKinds> maps;
+  // The number of emitted paths each map's photons were traced from: the photons'
+  // power is divided by it.
+  std::array<uint64_t, kMapKinds> paths{0, 0, 0};
+  std::array<bool, kMapKinds> full{false, false, false};
+  uint64_t emittedPaths = 0;  // paths traced in all
+  double traceSeconds = 0, buildSeconds = 0;
+  bool capped = false;  // stopped at maxPaths with some map not full
+};
+
+// Traces until every wanted map holds at least its count, or settings.maxPaths paths,
+// in parallel; the maps are the same for any thread count. Each photon path i uses the
+// random stream mixSeed(seed, i). The maps are built (kd-tree) before returning.
+PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings& settings);
+
+// One photon path; appends to the three per-map lists. Exposed for tests.
+struct PhotonPathOutput {
+  std::array<std::vector<Photon>, kMapKinds> photons;
+};
+class PhotonEmitter {
+ public:
+  explicit PhotonEmitter(const Scene& scene);
+  // Traces path `index`; stored powers are the full path flux (not yet divided by the
+  // number of paths).
+  void tracePath(const PhotonTracerSettings& settings, uint64_t index, PhotonPathOutput& out) const;
+  bool hasLights() const { return totalPower_ > 0; }
+
+ private:
+  const Scene& scene_;
+  std::vector<float> cdf_;  // light selection by power (average over channels)
+  float totalPower_ = 0;
+};
+
+}  // namespace haze
