@@ -1,0 +1,118 @@
+// Micro-benchmarks of the photon layer: photon tracing on the default scene (all
+// threads, so wall-clock rates), kd-tree build (all threads) and k-nearest queries
+// (single thread) on photons uniform in the unit cube.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/rng.h"
+#include "io/scene_loader.h"
+#include "photons/photon_map.h"
+#include "photons/photon_tracer.h"
+
+namespace haze {
+namespace {
+
+const Scene& smokyCornell() {
+  static std::unique_ptr<Scene> s = loadScene(HAZE_SOURCE_DIR "/scenes/smoky-cornell.xml");
+  return *s;
+}
+
+// 250k global and 250k volume photons on the default scene, traced and built.
+void BM_PhotonTracing(benchmark::State& state) {
+  const Scene& scene = smokyCornell();
+  PhotonTracerSettings settings;
+  settings.wanted = {250000, 0, 250000};
+  double paths = 0, stored = 0, bytes = 0, traceS = 0, buildS = 0;
+  uint64_t seed = 0;
+  for (auto _ : state) {
+    settings.seed = seed++;
+    PhotonTracingResult r = tracePhotons(scene, settings);
+    paths += double(r.emittedPaths);
+    for (const PhotonMap& m : r.maps) {
+      stored += double(m.size());
+      bytes += double(m.bytes());
+    }
+    traceS += r.traceSeconds;
+    buildS += r.buildSeconds;
+    benchmark::DoNotOptimize(r.maps[kVolumeMap].photons().data());
+  }
+  state.counters["paths/s"] = benchmark::Counter(paths, benchmark::Counter::kIsRate);
+  state.counters["photons/s"] = benchmark::Counter(stored, benchmark::Counter::kIsRate);
+  state.counters["bytes/photon"] = stored > 0 ? bytes / stored : 0.0;
+  state.counters["trace_s"] = benchmark::Counter(traceS, benchmark::Counter::kAvgIterations);
+  state.counters["build_s"] = benchmark::Counter(buildS, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PhotonTracing)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// n photons uniform in the unit cube (the same ones for every benchmark).
+const std::vector<Photon>& uniformPhotons(size_t n) {
+  static std::map<size_t, std::vector<Photon>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  std::vector<Photon> ph(n);
+  for (size_t i = 0; i < n; ++i) {
+    Rng rng(mixSeed(7, i));
+    Vec3 p(rng.next1D(), rng.next1D(), rng.next1D());
+    ph[i] = Photon(p, Vec3(0, 0, 1), Color(1.0f / float(n)), 1);
+  }
+  return cache.emplace(n, std::move(ph)).first->second;
+}
+
+const PhotonMap& uniformMap(size_t n) {
+  static std::map<size_t, PhotonMap> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  PhotonMap map(uniformPhotons(n));
+  map.build();
+  return cache.emplace(n, std::move(map)).first->second;
+}
+
+// k nearest with an unbounded radius at random points in the cube, one thread.
+void BM_KnnQuery(benchmark::State& state) {
+  const PhotonMap& map = uniformMap(size_t(state.range(0)));
+  const int k = int(state.range(1));
+  const float unbounded = kInfinity * kInfinity;
+  Rng rng(3);
+  KnnResult res;
+  double found = 0;
+  for (auto _ : state) {
+    Vec3 x(rng.next1D(), rng.next1D(), rng.next1D());
+    map.knn(x, k, unbounded, res);
+    found += double(res.neighbors.size());
+    benchmark::DoNotOptimize(res.radius2);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["neighbors"] = benchmark::Counter(found, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_KnnQuery)
+    ->ArgNames({"N", "k"})
+    ->ArgsProduct({{100000, 1000000, 10000000}, {120, 50}})
+    ->Unit(benchmark::kMicrosecond);
+
+// build() of n uniform photons (all threads); the copy of the input is not timed.
+void BM_KdBuild(benchmark::State& state) {
+  const std::vector<Photon>& input = uniformPhotons(size_t(state.range(0)));
+  std::unique_ptr<PhotonMap> map;
+  for (auto _ : state) {
+    state.PauseTiming();
+    map.reset();
+    map = std::make_unique<PhotonMap>(input);
+    state.ResumeTiming();
+    map->build();
+    benchmark::DoNotOptimize(map->photons().data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_KdBuild)
+    ->ArgName("N")
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Arg(10000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace haze

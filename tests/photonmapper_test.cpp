@@ -1,0 +1,196 @@
+// The photon mapper (issue 3): the density estimates on hand-placed photons, the
+// ray-marched estimate against the air-light closed form, convergence to the reference
+// path tracer as photons grow, and determinism.
+#include "integrators/photonmapper.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "air_light.h"
+#include "integrators/render.h"
+#include "integrators/volpath.h"
+#include "io/image_compare.h"
+#include "io/scene_loader.h"
+#include "photons/estimate.h"
+#include "render_util.h"
+
+namespace haze {
+namespace {
+
+std::unique_ptr<PhotonMapperIntegrator> photonMapper(
+    const std::vector<std::pair<std::string, long long>>& ints,
+    const std::vector<std::pair<std::string, std::string>>& strings = {}) {
+  Properties p("integrator", "photonmapper", {});
+  for (const auto& [k, v] : ints) p.set(k, Properties::Kind::Integer, v, {});
+  for (const auto& [k, v] : strings) p.set(k, Properties::Kind::String, v, {});
+  return std::make_unique<PhotonMapperIntegrator>(p);
+}
+
+// --- the estimates on hand-placed photons ---
+TEST(PhotonEstimate, VolumeEstimateIsTheFormulaOnHandPlacedPhotons) {
+  std::vector<Photon> ph;
+  Rng rng(21);
+  for (int i = 0; i < 40; ++i) {
+    Vec3 p(rng.next1D() - 0.5f, rng.next1D() - 0.5f, rng.next1D() - 0.5f);
+    Vec3 d = normalize(Vec3(rng.next1D() - 0.5f, rng.next1D() - 0.5f, rng.next1D() + 0.1f));
+    ph.emplace_back(p, d, Color(rng.next1D(), rng.next1D(), rng.next1D()), 0);
+  }
+  std::vector<Photon> copy = ph;
+  PhotonMap map(std::move(copy));
+  map.build();
+  HenyeyGreenstein hg(0.6f);
+  const Vec3 x(0.05f, -0.02f, 0.1f), wo = normalize(Vec3(0.3f, 0.2f, 1.0f));
+  const int k = 9;
+  // By hand: sort by distance, the 9th defines r, the 8 closer ones count.
+  std::vector<std::pair<float, size_t>> byDist;
+  for (size_t i = 0; i < ph.size(); ++i) byDist.push_back({lengthSquared(ph[i].p - x), i});
+  std::sort(byDist.begin(), byDist.end());
+  double r2 = byDist[k - 1].first, r3 = r2 * std::sqrt(r2);
+  Color expected(0.0f);
+  for (int i = 0; i < k - 1; ++i) {
+    const Photon& p = ph[byDist[size_t(i)].second];
+    expected += p.power * hg.eval(wo, p.direction());
+  }
+  expected = expected * float(3.0 / (4.0 * M_PI * r3));
+  KnnResult scratch;
+  Color got = volumeRadianceEstimate(map, hg, x, wo, k, kInfinity, scratch);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 1e-5f * expected[c]);
+
+  // With a maximum radius holding fewer than k photons, all inside count and the volume
+  // is the maximum radius's.
+  float maxR = std::sqrt(byDist[4].first) * 1.0001f;
+  expected = Color(0.0f);
+  for (int i = 0; i < 5; ++i) {
+    const Photon& p = ph[byDist[size_t(i)].second];
+    expected += p.power * hg.eval(wo, p.direction());
+  }
+  expected = expected * float(3.0 / (4.0 * M_PI * maxR * maxR * maxR));
+  got = volumeRadianceEstimate(map, hg, x, wo, k, maxR * maxR, scratch);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 1e-4f * expected[c]);
+}
+
+TEST(PhotonEstimate, SurfaceEstimateIsTheFormulaOnHandPlacedPhotons) {
+  // Photons on the plane z = 0, half arriving from above (counted), half from below
+  // (another side of the surface: not counted). Diffuse reflectance 0.6: f_r = 0.6 / pi.
+  std::vector<Photon> ph;
+  Rng rng(22);
+  for (int i = 0; i < 30; ++i) {
+    Vec3 p(rng.next1D() - 0.5f, rng.next1D() - 0.5f, 0.0f);
+    Vec3 d = normalize(Vec3(rng.next1D() - 0.5f, rng.next1D() - 0.5f, 0.5f));
+    if (i % 2) d.z = -d.z;
+    ph.emplace_back(p, d, Color(0.1f * float(i + 1)), 1);
+  }
+  std::vector<Photon> copy = ph;
+  PhotonMap map(std::move(copy));
+  map.build();
+  DiffuseBSDF bsdf(Color(0.6f));
+  Shape shape;
+  shape.bsdf = &bsdf;
+  SurfaceHit hit;
+  hit.p = Vec3(0.02f, 0.01f, 0.0f);
+  hit.ng = hit.ns = Vec3(0, 0, 1);
+  hit.shape = &shape;
+  Frame frame(hit.ns);
+  const Vec3 wo = normalize(Vec3(0.2f, -0.1f, 1.0f));
+  const int k = 11;
+  std::vector<std::pair<float, size_t>> byDist;
+  for (size_t i = 0; i < ph.size(); ++i) byDist.push_back({lengthSquared(ph[i].p - hit.p), i});
+  std::sort(byDist.begin(), byDist.end());
+  double r2 = byDist[k - 1].first, sum = 0;
+  for (int i = 0; i < k - 1; ++i) {
+    const Photon& p = ph[byDist[size_t(i)].second];
+    if (p.direction().z > 0) sum += p.power.g * 0.6 / M_PI;
+  }
+  double expected = sum / (M_PI * r2);
+  KnnResult scratch;
+  Color got = surfaceRadianceEstimate(map, bsdf, hit, frame, wo, k, kInfinity, scratch);
+  EXPECT_GT(expected, 0);
+  EXPECT_NEAR(got.g, expected, 1e-5 * expected);
+}
+
+// --- the march estimate against the air light's closed form ---
+TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
+  test::AirLight air;
+  double prev = 1e30;
+  for (long long n : {4000, 32000, 256000}) {
+    // Single scattering: light -> one collision -> camera.
+    auto pm = photonMapper(
+        {{"volumePhotons", n}, {"globalPhotons", 0}, {"causticPhotons", 0}, {"maxDepth", 2}});
+    auto img = test::renderStats(*air.scene, *pm, 16, 3);
+    double err2 = 0, bias = 0, ref = 0;
+    for (int y = 0; y < air.H; ++y)
+      for (int x = 0; x < air.W; ++x) {
+        Color e = air.pixel(x, y), g = img.at(x, y).mean;
+        for (int c = 0; c < 3; ++c) {
+          err2 += double(g[c] - e[c]) * (g[c] - e[c]) / (double(e[c]) * e[c]);
+          bias += g[c] - e[c];
+          ref += e[c];
+        }
+      }
+    double rel = std::sqrt(err2 / (3.0 * air.W * air.H));
+    std::printf(
+        "[ figures  ] air light, %6lld volume photons: RMS relative error %.4f, "
+        "image-mean relative error %+.4f\n",
+        n, rel, bias / ref);
+    EXPECT_LT(rel, prev);
+    prev = rel;
+  }
+  // Measured 0.042 at 256000 photons (0.155 at 4000, 0.073 at 32000): photon noise and
+  // kernel blur both fall with the radius.
+  EXPECT_LT(prev, 0.05);
+}
+
+// --- convergence to the reference path tracer ---
+Image renderImage(const Scene& scene, Integrator& integ, int spp, uint64_t seed) {
+  RenderOptions opt;
+  opt.spp = spp;
+  opt.seed = seed;
+  RenderStats st;
+  return render(scene, integ, opt, st);
+}
+
+TEST(PhotonMapper, ConvergesToVolPathAsPhotonsGrow) {
+  // The Smoky Cornell Box (chromatic homogeneous smoke, diffuse box, area light), 24x24.
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "24"}});
+  Properties vp("integrator", "volpath", {});
+  VolPathIntegrator volpath(vp);
+  Image ref = renderImage(*scene, volpath, 4096, 1);
+  double prev = 1e30, prevBias = 1e30;
+  for (long long n : {16000, 64000, 256000}) {
+    auto pm = photonMapper({{"volumePhotons", n}, {"globalPhotons", n}});
+    Image img = renderImage(*scene, *pm, 64, 2);
+    ImageDiff d = compareImages(img, ref, nullptr);
+    std::printf("[ figures  ] %6lld photons per map: relMSE %.5f, RMSE %.5f, mean bias %+.5f\n", n,
+                d.relMse, d.rmse, d.meanBias);
+    EXPECT_LT(d.relMse, prev);
+    EXPECT_LT(std::abs(d.meanBias), prevBias);
+    prev = d.relMse;
+    prevBias = std::abs(d.meanBias);
+  }
+  // Measured relMSE 0.0041, 0.0024, 0.0018 at 16000, 64000, 256000 photons per map; what
+  // remains at the largest count is mostly the sampling noise of both images.
+  EXPECT_LT(prev, 0.0025);
+}
+
+TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "16"}});
+  auto pm = photonMapper({{"volumePhotons", 20000}, {"globalPhotons", 20000}});
+  Image a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    a = renderImage(*scene, *pm, 4, 5);
+  }
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    b = renderImage(*scene, *pm, 4, 5);
+  }
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << i;
+}
+
+}  // namespace
+}  // namespace haze
