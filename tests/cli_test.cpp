@@ -162,7 +162,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing_mesh",
                 "<scene version=\"0.6.0\">\n<shape type=\"obj\">\n<string name=\"filename\" "
                 "value=\"does_not_exist.obj\"/>\n</shape>\n</scene>\n",
-                3, "does_not_exist.obj"}),
+                3, "does_not_exist.obj"},
+        BadCase{"photonmapper_estimate",
+                "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<string "
+                "name=\"volumeEstimate\" value=\"marhc\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                3, "volumeEstimate"},
+        BadCase{"photonmapper_negative_photons",
+                "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<integer "
+                "name=\"volumePhotons\" value=\"-5\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                3, "volumePhotons"},
+        BadCase{"photonmapper_nan_radius",
+                "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<float "
+                "name=\"globalLookupRadius\" value=\"nan\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                3, "globalLookupRadius"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Cli, BadOutputPathsExitTwo) {
@@ -223,6 +235,27 @@ TEST(Cli, StatsJsonAndTimeBudget) {
   EXPECT_LE(secs, 1.0 + 2.0 * secs / passes + 0.05) << js;
   EXPECT_GE(secs, 1.0 - 2.0 * secs / passes - 0.05) << js;
   EXPECT_NE(r.err.find("passes"), std::string::npos) << "summary missing: " << r.err;
+}
+
+TEST(Cli, PhotonMapperTracesNewPhotonsEachTimedPass) {
+  fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
+  fs::path out = tempDir() / "pm_timed.exr", stats = tempDir() / "pm_timed.json";
+  Result r = run("render " + scene.string() + " --integrator photonmapper -D res=16 -D spp=1 -o " +
+                 out.string() + " --time 2 --stats " + stats.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string js = slurp(stats);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"passes\": ([0-9]+)")));
+  int passes = std::stoi(m[1]);
+  EXPECT_GT(passes, 1);
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"spp\": ([0-9]+)")));
+  EXPECT_EQ(std::stoi(m[1]), passes);  // one sample per pixel per pass
+  // Every pass traces its own 250000-photon maps.
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"photonPaths\": ([0-9.e+]+)")));
+  EXPECT_GE(std::stod(m[1]), 250000.0 * passes);
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"volumePhotons\": ([0-9.e+]+)")));
+  EXPECT_GE(std::stod(m[1]), 250000.0);
+  EXPECT_NE(r.err.find("bytesPerPhoton 32"), std::string::npos) << r.err;
 }
 
 TEST(Cli, SigintWritesTheFinishedPasses) {

@@ -142,6 +142,36 @@ TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
   EXPECT_LT(prev, 0.05);
 }
 
+TEST(PhotonMapper, AirLightSampledSingleScatteringIsUnbiased) {
+  // With volumeDirect "sampled" and single scattering only, every photon is direct and
+  // left out: the march with light sampling at each step is then an unbiased estimate,
+  // within its standard error of the closed form.
+  test::AirLight air;
+  auto pm = photonMapper({{"volumePhotons", 1000}, {"globalPhotons", 0}, {"causticPhotons", 0},
+                          {"maxDepth", 2}},
+                         {{"volumeDirect", "sampled"}});
+  auto img = test::renderStats(*air.scene, *pm, 1024, 4);
+  EXPECT_EQ(pm->photons().maps[kVolumeMap].size(), 0u);
+  int bad = 0;
+  double worst = 0;
+  for (int y = 0; y < air.H; ++y)
+    for (int x = 0; x < air.W; ++x) {
+      Color e = air.pixel(x, y);
+      const auto& p = img.at(x, y);
+      for (int c = 0; c < 3; ++c) {
+        double z = std::abs(p.mean[c] - e[c]) / (p.stdErr[c] + 1e-3f * e[c]);
+        worst = std::max(worst, z);
+        if (z > 5.5 && bad++ < 5)
+          ADD_FAILURE() << "pixel " << x << "," << y << " channel " << c << ": " << p.mean[c]
+                        << " expected " << e[c] << " +- " << p.stdErr[c];
+      }
+    }
+  std::printf("[ figures  ] air light, sampled single scattering: worst pixel %.2f standard "
+              "errors\n",
+              worst);
+  EXPECT_EQ(bad, 0);
+}
+
 // --- convergence to the reference path tracer ---
 Image renderImage(const Scene& scene, Integrator& integ, int spp, uint64_t seed) {
   RenderOptions opt;

@@ -62,6 +62,7 @@ std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics()
           {"causticPhotons", double(photons_.maps[kCausticMap].size())},
           {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
           {"bytesPerPhoton", double(sizeof(Photon))},
+          {"kdTreeBytesPerPhoton", 16.0},
           {"photonTraceSeconds", traceSeconds_},
           {"kdBuildSeconds", buildSeconds_},
           {"stepSize", step_}};

@@ -3,6 +3,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace haze {
 
@@ -34,62 +35,89 @@ void buildRange(std::vector<Photon>& ph, uint32_t lo, uint32_t hi) {
 }  // namespace
 
 void PhotonMap::build() {
-  if (photons_.size() >= (size_t(1) << 31)) photons_.resize((size_t(1) << 31) - 1);
+  if (photons_.size() >= (size_t(1) << 31))
+    throw std::length_error("a photon map holds at most 2^31 - 1 photons");
   buildRange(photons_, 0, uint32_t(photons_.size()));
+  nodes_.resize(photons_.size());
+  for (size_t i = 0; i < photons_.size(); ++i)
+    nodes_[i] = {photons_[i].p.x, photons_[i].p.y, photons_[i].p.z, photons_[i].axis};
 }
+
+namespace {
+// Candidates within the current radius collect in a buffer of 2k; when it fills, the k
+// nearest are kept (nth_element) and the radius shrinks to the k-th. Cheaper per
+// candidate than a heap.
+struct KnnSearch {
+  const void* nodes;
+  float x[3];
+  size_t k;
+  float r2;
+  Neighbor* buf;
+  size_t n = 0;
+  bool reachedK = false;
+
+  void consider(float d2, uint32_t i) {
+    if (d2 >= r2) return;
+    buf[n++] = {d2, i};
+    if (!reachedK && n == k) {
+      reachedK = true;
+      float m = 0;
+      for (size_t j = 0; j < n; ++j) m = std::max(m, buf[j].d2);
+      r2 = m;
+    } else if (n == 2 * k) {
+      std::nth_element(buf, buf + (k - 1), buf + n);
+      n = k;
+      r2 = buf[k - 1].d2;
+    }
+  }
+};
+}  // namespace
 
 void PhotonMap::knn(const Vec3& x, int k, float maxRadius2, KnnResult& out) const {
   out.neighbors.clear();
   out.radius2 = maxRadius2;
   if (photons_.empty() || k < 1) return;
-  // Max-heap of the k closest so far; once full, its top bounds the search.
-  std::vector<Neighbor>& heap = out.neighbors;
-  heap.reserve(size_t(k));
-  float r2 = maxRadius2;
-  // Each pending range carries the squared distance from x to the splitting plane that
-  // separates it from x (0 on x's side); it is skipped once the radius shrinks below.
-  struct Range {
-    uint32_t lo, hi;
-    float plane2;
-  };
-  Range stack[128];
-  int top = 0;
-  stack[top++] = {0, uint32_t(photons_.size()), 0.0f};
-  while (top > 0) {
-    Range r = stack[--top];
-    if (r.plane2 >= r2) continue;
-    uint32_t mid = r.lo + (r.hi - r.lo) / 2;
-    const Photon& ph = photons_[mid];
-    float d2 = lengthSquared(ph.p - x);
-    if (d2 < r2) {
-      if (int(heap.size()) < k) {
-        heap.push_back({d2, mid});
-        std::push_heap(heap.begin(), heap.end());
-        if (int(heap.size()) == k) r2 = heap.front().d2;
+  const size_t kk = size_t(k);
+  out.neighbors.resize(2 * kk);
+  KnnSearch s{nodes_.data(), {x.x, x.y, x.z}, kk, maxRadius2, out.neighbors.data()};
+  const Node* nodes = nodes_.data();
+  auto visit = [&](auto& self, uint32_t lo, uint32_t hi) -> void {
+    if (hi - lo <= 32) {
+      for (uint32_t i = lo; i < hi; ++i) {
+        float dx = nodes[i].x - s.x[0], dy = nodes[i].y - s.x[1], dz = nodes[i].z - s.x[2];
+        s.consider(dx * dx + dy * dy + dz * dz, i);
+      }
+      return;
+    }
+    uint32_t mid = lo + (hi - lo) / 2;
+    const Node& nd = nodes[mid];
+    const float* p = &nd.x;
+    float delta = s.x[nd.axis] - p[nd.axis];
+    // Near side first, then the node, then the far side if the plane is within reach.
+    if (delta < 0) {
+      self(self, lo, mid);
+    } else {
+      self(self, mid + 1, hi);
+    }
+    float dx = nd.x - s.x[0], dy = nd.y - s.x[1], dz = nd.z - s.x[2];
+    s.consider(dx * dx + dy * dy + dz * dz, mid);
+    if (delta * delta < s.r2) {
+      if (delta < 0) {
+        self(self, mid + 1, hi);
       } else {
-        std::pop_heap(heap.begin(), heap.end());
-        heap.back() = {d2, mid};
-        std::push_heap(heap.begin(), heap.end());
-        r2 = heap.front().d2;
+        self(self, lo, mid);
       }
     }
-    if (r.hi - r.lo == 1) continue;
-    float delta = x[ph.axis] - ph.p[ph.axis];
-    float delta2 = delta * delta;
-    // Far side first on the stack, so the near side is searched first.
-    if (delta < 0) {
-      if (mid + 1 < r.hi && delta2 < r2) stack[top++] = {mid + 1, r.hi, delta2};
-      if (mid > r.lo) stack[top++] = {r.lo, mid, r.plane2};
-    } else {
-      if (mid > r.lo && delta2 < r2) stack[top++] = {r.lo, mid, delta2};
-      if (mid + 1 < r.hi) stack[top++] = {mid + 1, r.hi, r.plane2};
-    }
-  }
-  if (int(heap.size()) == k) {
-    // Drop the k-th: it defines the radius.
-    std::pop_heap(heap.begin(), heap.end());
-    out.radius2 = heap.back().d2;
-    heap.pop_back();
+  };
+  visit(visit, 0, uint32_t(nodes_.size()));
+  std::vector<Neighbor>& nb = out.neighbors;
+  if (s.n >= kk) {
+    // The k-th nearest defines the radius and is left out.
+    std::nth_element(nb.begin(), nb.begin() + ptrdiff_t(kk - 1), nb.begin() + ptrdiff_t(s.n));
+    out.radius2 = nb[kk - 1].d2;
+    nb.resize(kk - 1);
+  } else {
+    nb.resize(s.n);
   }
 }
 

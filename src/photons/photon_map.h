@@ -1,7 +1,8 @@
 // A photon map: the photons of one kind, arranged in place as a balanced kd-tree
 // (median split on the axis of largest extent; the node of range [lo, hi) is the photon
-// at lo + (hi - lo) / 2), with k-nearest-neighbour and fixed-radius queries. No memory
-// beyond the photons themselves.
+// at lo + (hi - lo) / 2), with k-nearest-neighbour and fixed-radius queries. Beside the
+// 32-byte photons the tree keeps a 16-byte copy of each position and split axis in tree
+// order, so that a query walks half the memory.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -18,12 +19,13 @@ struct Neighbor {
 };
 
 // The result of a k-nearest query: the neighbours (unordered) and the squared radius
-// of the ball that was searched. If k photons were found within the maximum radius,
+// of the ball that was searched. If k photons lie strictly within the maximum radius,
 // radius2 is the squared distance to the k-th nearest and `neighbors` holds the k - 1
-// strictly closer ones (the k-th lies on the boundary: leaving it out makes the
-// density estimate (k - 1) / V unbiased for a Poisson distribution, where k / V is
-// biased by k / (k - 1)); otherwise radius2 is the maximum radius squared and
-// `neighbors` holds every photon within it.
+// nearer ones (the k-th lies on the boundary: leaving it out makes the density estimate
+// (k - 1) / V unbiased for a Poisson distribution, where k / V is biased by
+// k / (k - 1); with ties at the k-th distance some neighbours lie on the boundary too);
+// otherwise radius2 is the maximum radius squared and `neighbors` holds every photon
+// strictly within it.
 struct KnnResult {
   std::vector<Neighbor> neighbors;
   float radius2 = 0;
@@ -42,12 +44,14 @@ class PhotonMap {
   bool empty() const { return photons_.empty(); }
   const Photon& operator[](size_t i) const { return photons_[i]; }
   const std::vector<Photon>& photons() const { return photons_; }
+  // Memory of the photons and of the tree beside them.
   size_t bytes() const { return photons_.size() * sizeof(Photon); }
+  size_t treeBytes() const { return nodes_.size() * sizeof(Node); }
 
   // k nearest photons within sqrt(maxRadius2) (kInfinity squared: unbounded); k >= 2.
   void knn(const Vec3& x, int k, float maxRadius2, KnnResult& out) const;
 
-  // Calls f(photon, d2) for every photon within sqrt(radius2) of x.
+  // Calls f(photon, d2) for every photon with d2 <= radius2 (the closed ball).
   template <class F>
   void forEachInRadius(const Vec3& x, float radius2, F&& f) const {
     if (photons_.empty()) return;
@@ -77,7 +81,12 @@ class PhotonMap {
   }
 
  private:
+  struct alignas(16) Node {
+    float x, y, z;
+    uint32_t axis;
+  };
   std::vector<Photon> photons_;
+  std::vector<Node> nodes_;  // positions and split axes in tree order
 };
 
 }  // namespace haze
