@@ -165,15 +165,18 @@ INSTANTIATE_TEST_SUITE_P(
                 3, "does_not_exist.obj"},
         BadCase{"photonmapper_estimate",
                 "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<string "
-                "name=\"volumeEstimate\" value=\"marhc\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                "name=\"volumeEstimate\" value=\"marhc\"/>\n</integrator>\n<sensor "
+                "type=\"perspective\"/>\n</scene>\n",
                 3, "volumeEstimate"},
         BadCase{"photonmapper_negative_photons",
                 "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<integer "
-                "name=\"volumePhotons\" value=\"-5\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                "name=\"volumePhotons\" value=\"-5\"/>\n</integrator>\n<sensor "
+                "type=\"perspective\"/>\n</scene>\n",
                 3, "volumePhotons"},
         BadCase{"photonmapper_nan_radius",
                 "<scene version=\"0.6.0\">\n<integrator type=\"photonmapper\">\n<float "
-                "name=\"globalLookupRadius\" value=\"nan\"/>\n</integrator>\n<sensor type=\"perspective\"/>\n</scene>\n",
+                "name=\"globalLookupRadius\" value=\"nan\"/>\n</integrator>\n<sensor "
+                "type=\"perspective\"/>\n</scene>\n",
                 3, "globalLookupRadius"}),
     [](const auto& info) { return std::string(info.param.name); });
 

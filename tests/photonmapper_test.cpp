@@ -147,9 +147,9 @@ TEST(PhotonMapper, AirLightSampledSingleScatteringIsUnbiased) {
   // left out: the march with light sampling at each step is then an unbiased estimate,
   // within its standard error of the closed form.
   test::AirLight air;
-  auto pm = photonMapper({{"volumePhotons", 1000}, {"globalPhotons", 0}, {"causticPhotons", 0},
-                          {"maxDepth", 2}},
-                         {{"volumeDirect", "sampled"}});
+  auto pm = photonMapper(
+      {{"volumePhotons", 1000}, {"globalPhotons", 0}, {"causticPhotons", 0}, {"maxDepth", 2}},
+      {{"volumeDirect", "sampled"}});
   auto img = test::renderStats(*air.scene, *pm, 1024, 4);
   EXPECT_EQ(pm->photons().maps[kVolumeMap].size(), 0u);
   int bad = 0;
@@ -166,9 +166,10 @@ TEST(PhotonMapper, AirLightSampledSingleScatteringIsUnbiased) {
                         << " expected " << e[c] << " +- " << p.stdErr[c];
       }
     }
-  std::printf("[ figures  ] air light, sampled single scattering: worst pixel %.2f standard "
-              "errors\n",
-              worst);
+  std::printf(
+      "[ figures  ] air light, sampled single scattering: worst pixel %.2f standard "
+      "errors\n",
+      worst);
   EXPECT_EQ(bad, 0);
 }
 
@@ -203,6 +204,47 @@ TEST(PhotonMapper, ConvergesToVolPathAsPhotonsGrow) {
   // Measured relMSE 0.0041, 0.0024, 0.0018 at 16000, 64000, 256000 photons per map; what
   // remains at the largest count is mostly the sampling noise of both images.
   EXPECT_LT(prev, 0.0025);
+}
+
+// Mean of the green channel over a pixel rectangle [x0, x1) x [y0, y1).
+double regionMean(const Image& img, int x0, int x1, int y0, int y1) {
+  double s = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) s += img.pixels[size_t(y) * size_t(img.width) + size_t(x)].g;
+  return s / ((x1 - x0) * (y1 - y0));
+}
+
+TEST(PhotonMapper, CausticsThroughGlassAgreeWithVolPath) {
+  // A glass sphere focuses an area light onto the floor through thin fog
+  // (tests/data/caustic.xml, 32x32): the caustic comes from the caustic map, the light
+  // focused into the fog from volume photons that passed the glass.
+  auto scene = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
+  Properties vp("integrator", "volpath", {});
+  VolPathIntegrator volpath(vp);
+  Image ref = renderImage(*scene, volpath, 4096, 1);
+  auto pm = photonMapper(
+      {{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 100000}});
+  Image img = renderImage(*scene, *pm, 16, 2);
+  size_t deep = 0;
+  for (const Photon& p : pm->photons().maps[kCausticMap].photons()) deep += p.depth >= 1;
+  EXPECT_EQ(deep, pm->photons().maps[kCausticMap].size()) << "a caustic photon came directly";
+  ASSERT_GE(pm->photons().maps[kCausticMap].size(), 100000u);
+  auto noCaustics =
+      photonMapper({{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 0}});
+  Image dark = renderImage(*scene, *noCaustics, 16, 2);
+  // The caustic on the floor below the sphere.
+  const int x0 = 13, x1 = 19, y0 = 17, y1 = 22;
+  double r = regionMean(ref, x0, x1, y0, y1), c = regionMean(img, x0, x1, y0, y1);
+  double without = regionMean(dark, x0, x1, y0, y1);
+  ImageDiff d = compareImages(img, ref, nullptr);
+  double refMean = regionMean(ref, 0, ref.width, 0, ref.height);
+  std::printf(
+      "[ figures  ] caustic region: photon map %.4f, volpath %.4f (%+.2f%%), without the "
+      "caustic map %.4f; image relMSE %.5f, mean bias %+.2f%%\n",
+      c, r, 100 * (c / r - 1), without, d.relMse, 100 * d.meanBias / refMean);
+  EXPECT_NEAR(c / r, 1.0, 0.08);
+  EXPECT_LT(without, 0.5 * r);
+  EXPECT_LT(std::abs(d.meanBias), 0.03 * refMean);
 }
 
 TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {
