@@ -261,6 +261,23 @@ TEST(Cli, PhotonMapperTracesNewPhotonsEachTimedPass) {
   EXPECT_NE(r.err.find("bytesPerPhoton 32"), std::string::npos) << r.err;
 }
 
+TEST(Cli, IntegratorParametersFromTheCommandLine) {
+  fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
+  Result r = run("info " + scene.string() +
+                 " --integrator photonmapper -P volumePhotons=1234 -P stepSize=0.25 -P "
+                 "volumeDirect=sampled -P hideEmitters=true");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line :
+       {"volumePhotons = 1234", "stepSize = 0.25", "volumeDirect = sampled", "hideEmitters = true"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " missing in\n" << r.out;
+  // Unknown names, wrong types and malformed pairs exit 2 with one line.
+  for (const char* bad : {"-P volumePhotonz=5", "-P volumePhotons=many", "-P =3", "-P stepSize"}) {
+    r = run("info " + scene.string() + " --integrator photonmapper " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("-P"), std::string::npos) << bad << ": " << r.err;
+  }
+}
+
 TEST(Cli, SigintWritesTheFinishedPasses) {
   fs::path scene = writeScene("sigint.xml", kGoodScene);
   fs::path out = tempDir() / "sigint.exr", stats = tempDir() / "sigint.json";

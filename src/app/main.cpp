@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   render->add_option("--seed", r.seed, "random seed");
   render->add_option("--integrator", r.integrator, "replace the scene's integrator");
   render->add_option("-D", defines, "define $name for the scene file (name=value)");
+  render->add_option("-P,--param", r.params,
+                     "set an integrator parameter (name=value), replacing the scene's");
   render->add_option("--stats", r.statsFile, "write the summary as JSON");
   render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
 
@@ -31,6 +33,10 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "print what a scene file loads");
   info->add_option("scene", infoScene, "scene file")->required();
   info->add_option("-D", infoDefines, "define $name (name=value)");
+  std::vector<std::string> infoParams;
+  std::string infoIntegrator;
+  info->add_option("--integrator", infoIntegrator, "replace the scene's integrator");
+  info->add_option("-P,--param", infoParams, "set an integrator parameter (name=value)");
 
   DiffArgs diffArgs;
   auto* diff = app.add_subcommand("diff", "compare an image with a reference (RMSE, relMSE, bias)");
@@ -59,7 +65,7 @@ int main(int argc, char** argv) {
     if (*diff) return runDiff(diffArgs);
     std::map<std::string, std::string> defs;
     for (const auto& d : infoDefines) addDefine(defs, d);
-    return runInfo(infoScene, defs);
+    return runInfo(infoScene, defs, infoIntegrator, infoParams);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

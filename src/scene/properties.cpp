@@ -69,6 +69,11 @@ void Properties::set(const std::string& name, Kind kind, Value v, const SourceLo
   order_.push_back(name);
 }
 
+void Properties::replace(const std::string& name, Kind kind, Value v, const SourceLoc& loc) {
+  if (!values_.count(name)) order_.push_back(name);
+  values_[name] = Entry{kind, std::move(v), loc};
+}
+
 bool Properties::has(const std::string& name) const {
   queried_.insert(name);
   return values_.count(name) > 0;

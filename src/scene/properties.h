@@ -32,6 +32,8 @@ class Properties {
 
   // Throws on a duplicate name.
   void set(const std::string& name, Kind kind, Value v, const SourceLoc& loc);
+  // Sets or replaces a value (command-line overrides).
+  void replace(const std::string& name, Kind kind, Value v, const SourceLoc& loc);
   bool has(const std::string& name) const;
   // Marks a name as known without reading it (e.g. parameters read conditionally).
   void declare(const std::string& name) const { queried_.insert(name); }

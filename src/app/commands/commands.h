@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/properties.h"
+
 namespace haze {
 
 struct RenderArgs {
@@ -16,6 +18,7 @@ struct RenderArgs {
   unsigned long long seed = 0;
   std::string integrator;
   std::map<std::string, std::string> defines;
+  std::vector<std::string> params;  // integrator parameters, name=value
   std::string statsFile;
   bool quiet = false;
 };
@@ -27,12 +30,18 @@ struct DiffArgs {
 };
 
 int runRender(const RenderArgs& args);
-int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines);
+// integrator: replaces the scene's integrator when not empty.
+int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines,
+            const std::string& integrator, const std::vector<std::string>& params);
 // Prints the error figures of args.image against args.reference; throws InputError on an
 // unreadable image, a size mismatch or an unwritable JSON file.
 int runDiff(const DiffArgs& args);
 
 // Parses "name=value" into defines; throws InputError on a malformed one.
 void addDefine(std::map<std::string, std::string>& defines, const std::string& nameValue);
+
+// Sets integrator parameters from "name=value" strings (-P), replacing the scene's: the
+// value's type is inferred (true/false, an integer, a number, otherwise a string).
+void applyIntegratorParams(Properties& integrator, const std::vector<std::string>& params);
 
 }  // namespace haze

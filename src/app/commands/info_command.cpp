@@ -6,8 +6,12 @@
 
 namespace haze {
 
-int runInfo(const std::string& path, const std::map<std::string, std::string>& defines) {
+int runInfo(const std::string& path, const std::map<std::string, std::string>& defines,
+            const std::string& integratorName, const std::vector<std::string>& params) {
   std::unique_ptr<Scene> scene = loadScene(path, defines);
+  if (!integratorName.empty())
+    scene->integrator = Properties("integrator", integratorName, {"haze", 0});
+  applyIntegratorParams(scene->integrator, params);
   std::unique_ptr<Integrator> integrator = makeIntegrator(scene->integrator);
   fmt::print("scene: {}\n", path);
   fmt::print("camera: {}\n", scene->camera->describe());

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <regex>
 
 #include "app/commands/commands.h"
 #include "core/error.h"
@@ -35,6 +36,26 @@ void addDefine(std::map<std::string, std::string>& defines, const std::string& n
   defines[nv.substr(0, eq)] = nv.substr(eq + 1);
 }
 
+void applyIntegratorParams(Properties& integrator, const std::vector<std::string>& params) {
+  static const std::regex integer(R"([+-]?[0-9]+)");
+  static const std::regex number(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  for (const std::string& nv : params) {
+    auto eq = nv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(fmt::format("-P expects name=value, got '{}'", nv));
+    std::string name = nv.substr(0, eq), value = nv.substr(eq + 1);
+    SourceLoc loc{"-P " + nv, 0};
+    if (value == "true" || value == "false")
+      integrator.replace(name, Properties::Kind::Boolean, value == "true", loc);
+    else if (std::regex_match(value, integer))
+      integrator.replace(name, Properties::Kind::Integer, std::stoll(value), loc);
+    else if (std::regex_match(value, number))
+      integrator.replace(name, Properties::Kind::Float, std::stod(value), loc);
+    else
+      integrator.replace(name, Properties::Kind::String, value, loc);
+  }
+}
+
 int runRender(const RenderArgs& args) {
   using Clock = std::chrono::steady_clock;
   setLogQuiet(args.quiet);
@@ -51,6 +72,7 @@ int runRender(const RenderArgs& args) {
   std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines);
   if (!args.integrator.empty())
     scene->integrator = Properties("integrator", args.integrator, {"haze", 0});
+  applyIntegratorParams(scene->integrator, args.params);
   std::unique_ptr<Integrator> integrator = makeIntegrator(scene->integrator);
   double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
