@@ -84,14 +84,19 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   buildSeconds_ += photons_.buildSeconds;
   ++passes_;
   if (pass == 0) {
-    for (int m = 0; m < kMapKinds; ++m)
-      if (s.wanted[m] > 0 && !photons_.full[m])
+    for (int m = 0; m < kMapKinds; ++m) {
+      if (s.wanted[m] == 0 || photons_.full[m]) continue;
+      if (photons_.maps[m].empty())
+        logWarning(fmt::format("photonmapper: no photon reached the {} map in {} photon paths; it "
+                               "stays empty",
+                               mapName(m), photons_.emittedPaths));
+      else
         logWarning(fmt::format(
-            "photonmapper: the {} map holds {} of the {} photons asked for when tracing "
-            "stopped after {} photon paths (it fills too slowly to reach its count within the "
-            "cap); its power is divided by all {} paths",
-            mapName(m), photons_.maps[m].size(), s.wanted[m], photons_.emittedPaths,
-            photons_.emittedPaths));
+            "photonmapper: the {} map holds {} of the {} photons asked for: it fills too slowly "
+            "to reach its count within the cap; tracing stopped after {} photon paths, by which "
+            "its power is divided",
+            mapName(m), photons_.maps[m].size(), s.wanted[m], photons_.emittedPaths));
+    }
   }
 
   float mfp = kInfinity;  // the smallest mean free path among the media
