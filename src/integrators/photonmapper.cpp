@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/log.h"
@@ -26,11 +27,19 @@ PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props) {
   causticRadiusFrac_ = props.getFloatInRange("causticLookupRadius", 0.0125f, 0, 1e6f, true);
   lookupSize_ = props.getIntInRange("lookupSize", 120, 2, 1 << 16);
   hideEmitters_ = props.getBool("hideEmitters", false);
-  volumeEstimate_ = props.getEnum("volumeEstimate", "march", {"march"});
+  volumeEstimate_ = props.getEnum("volumeEstimate", "march", {"march", "beam"});
+  beam_ = volumeEstimate_ == "beam";
   stepParam_ = props.getFloatInRange("stepSize", 0, 0, 1e30f);
   volumeLookupSize_ = props.getIntInRange("volumeLookupSize", 120, 2, 1 << 16);
   volumeRadiusFrac_ = props.getFloatInRange("volumeLookupRadius", 0, 0, 1e6f);
   sampledDirect_ = props.getEnum("volumeDirect", "photons", {"photons", "sampled"}) == "sampled";
+  fixedRadii_ = props.getEnum("beamRadii", "adaptive", {"adaptive", "fixed"}) == "fixed";
+  if (fixedRadii_ && volumeRadiusFrac_ <= 0)
+    props.fail("beamRadii", "is \"fixed\": volumeLookupRadius must then be > 0");
+  radiusScale_ = props.getFloatInRange("radiusScale", 1.0f, 0, 1e6f, true);
+  biweight_ = props.getEnum("volumeKernel", "constant", {"constant", "biweight"}) == "biweight";
+  alpha_ = props.getFloatInRange("alpha", 0.5f, 0, 1, true);
+  beamQueryName_ = props.getEnum("beamQuery", "embree", {"embree", "bvh"});
   props.ignore({"granularity"}, "haze sizes its photon batches itself");
   props.ignore({"maxSpecularDepth"}, "specular chains end by maxDepth and Russian roulette");
   props.checkAllUsed();
@@ -53,19 +62,28 @@ std::vector<std::pair<std::string, std::string>> PhotonMapperIntegrator::paramet
           {"stepSize", stepParam_ > 0 ? i(stepParam_) : "0 (automatic)"},
           {"volumeLookupSize", i(volumeLookupSize_)},
           {"volumeLookupRadius", volumeRadiusFrac_ > 0 ? i(volumeRadiusFrac_) : "0 (unbounded)"},
-          {"volumeDirect", sampledDirect_ ? "sampled" : "photons"}};
+          {"volumeDirect", sampledDirect_ ? "sampled" : "photons"},
+          {"beamRadii", fixedRadii_ ? "fixed" : "adaptive"},
+          {"radiusScale", i(radiusScale_)},
+          {"volumeKernel", biweight_ ? "biweight" : "constant"},
+          {"alpha", i(alpha_)},
+          {"beamQuery", beamQueryName_}};
 }
 
 std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics() const {
-  return {{"photonPaths", double(emitted_)},
-          {"globalPhotons", double(photons_.maps[kGlobalMap].size())},
-          {"causticPhotons", double(photons_.maps[kCausticMap].size())},
-          {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
-          {"bytesPerPhoton", double(sizeof(Photon))},
-          {"kdTreeBytesPerPhoton", 16.0},
-          {"photonTraceSeconds", traceSeconds_},
-          {"kdBuildSeconds", buildSeconds_},
-          {"stepSize", step_}};
+  return {
+      {"photonPaths", double(emitted_)},
+      {"globalPhotons", double(photons_.maps[kGlobalMap].size())},
+      {"causticPhotons", double(photons_.maps[kCausticMap].size())},
+      {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
+      {"bytesPerPhoton", double(sizeof(Photon))},
+      {"kdTreeBytesPerPhoton", 16.0},
+      {"photonTraceSeconds", traceSeconds_},
+      {"kdBuildSeconds", buildSeconds_},
+      {"stepSize", step_},
+      {"beamBuildSeconds", beamBuildSeconds_},
+      {"beamBytesPerPhoton",
+       beams_ && !radii_.empty() ? double(beams_->bytes()) / double(radii_.size()) + 4.0 : 0.0}};
 }
 
 int PhotonMapperIntegrator::samplesPerPass(const Scene&, int spp) const { return spp; }
@@ -87,9 +105,10 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
     for (int m = 0; m < kMapKinds; ++m) {
       if (s.wanted[m] == 0 || photons_.full[m]) continue;
       if (photons_.maps[m].empty())
-        logWarning(fmt::format("photonmapper: no photon reached the {} map in {} photon paths; it "
-                               "stays empty",
-                               mapName(m), photons_.emittedPaths));
+        logWarning(
+            fmt::format("photonmapper: no photon reached the {} map in {} photon paths; it "
+                        "stays empty",
+                        mapName(m), photons_.emittedPaths));
       else
         logWarning(fmt::format(
             "photonmapper: the {} map holds {} of the {} photons asked for: it fills too slowly "
@@ -132,13 +151,40 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
     }
     step_ = std::clamp(step, R * 1e-3f, R * 0.1f);
   }
+  // Progressive passes shrink the kernels: r_i = r_1 i^((alpha - 1) / d), d the
+  // dimension of the blur (2 for the beam's discs, 3 for the march's spheres), so the
+  // mean of the passes converges (Knaus & Zwicker 2011; Jarosz et al. 2011).
+  shrink_ = std::pow(float(pass + 1), (alpha_ - 1.0f) / (beam_ ? 2.0f : 3.0f));
+  if (beam_) prepareBeams();
+}
+
+void PhotonMapperIntegrator::prepareBeams() {
+  auto t0 = std::chrono::steady_clock::now();
+  const PhotonMap& vm = photons_.maps[kVolumeMap];
+  const float maxR = volumeRadiusFrac_ > 0 ? volumeRadius_ : kInfinity;
+  if (fixedRadii_)
+    radii_.assign(vm.size(), maxR * radiusScale_ * shrink_);
+  else
+    radii_ = adaptiveRadii(vm, volumeLookupSize_, maxR, radiusScale_ * shrink_);
+  std::vector<Vec3> centers(vm.size());
+  for (size_t i = 0; i < vm.size(); ++i) centers[i] = vm[i].p;
+  beams_ = beamQueryName_ == "bvh" ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
+  beams_->build(centers, radii_);
+  beamBuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Color PhotonMapperIntegrator::beamEstimate(const Ray& ray, float tMax, const Medium& medium) const {
+  if (!beams_) return Color(0.0f);
+  thread_local std::vector<BeamHit> scratch;
+  return beamRadianceEstimate(photons_.maps[kVolumeMap], radii_, *beams_, ray, tMax, medium,
+                              biweight_ ? BeamKernel::Biweight : BeamKernel::Constant, scratch);
 }
 
 Color PhotonMapperIntegrator::volumeEstimate(const Medium& medium, const Vec3& x,
                                              const Vec3& wo) const {
   thread_local KnnResult scratch;
   return volumeRadianceEstimate(photons_.maps[kVolumeMap], medium.phase(), x, wo, volumeLookupSize_,
-                                volumeRadius_ * volumeRadius_, scratch);
+                                volumeRadius_ * volumeRadius_, scratch, shrink_);
 }
 
 Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tMax,
@@ -164,6 +210,23 @@ Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tM
   return sum * dt;
 }
 
+Color PhotonMapperIntegrator::sampledSingleScattering(const Scene& scene, const Ray& ray,
+                                                      float tMax, const Medium& medium,
+                                                      Rng& rng) const {
+  Color sum(0.0f);
+  const float dt = step_;
+  const bool infinite = !(tMax < kInfinity);
+  const Vec3 wo = -ray.d;
+  for (float t = rng.next1D() * dt; t < tMax; t += dt) {
+    Color tr = medium.transmittance(ray, t, rng);
+    if (infinite && tr.maxValue() < 1e-4f) break;
+    Vec3 x = ray.at(t);
+    DirectSample ds = sampleDirectLight(scene, x, wo, &medium, nullptr, nullptr, rng);
+    sum += tr * medium.sigmaS(x) * ds.value;
+  }
+  return sum * dt;
+}
+
 Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit& hit,
                                             const Frame& frame, const Vec3& wo,
                                             const Medium* medium, Rng& rng) const {
@@ -184,7 +247,12 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
     bool found = scene.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;
     if (medium) {
-      L += beta * march(scene, ray, tMax, *medium, rng);
+      if (beam_) {
+        L += beta * beamEstimate(ray, tMax, *medium);
+        if (sampledDirect_) L += beta * sampledSingleScattering(scene, ray, tMax, *medium, rng);
+      } else {
+        L += beta * march(scene, ray, tMax, *medium, rng);
+      }
       beta *= medium->transmittance(ray, tMax, rng);
       if (beta.isBlack()) break;
     }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "integrators/integrator.h"
+#include "photons/beam_query.h"
 #include "photons/photon_tracer.h"
 
 namespace haze {
@@ -27,9 +28,19 @@ class PhotonMapperIntegrator final : public Integrator {
 
   // sigma_s L_i(x, wo) from this pass's volume photons (volumeRadianceEstimate).
   Color volumeEstimate(const Medium& medium, const Vec3& x, const Vec3& wo) const;
+  // The beam radiance estimate along ray over [0, tMax) in medium (Jarosz et al. 2008).
+  Color beamEstimate(const Ray& ray, float tMax, const Medium& medium) const;
+  // This pass's photon radii (beam estimate).
+  const std::vector<float>& beamRadii() const { return radii_; }
+  // The factor progressive passes scale the kernel radii by: i^((alpha - 1) / d).
+  float progressiveScale() const { return shrink_; }
 
  private:
   Color march(const Scene& scene, const Ray& ray, float tMax, const Medium& medium, Rng& rng) const;
+  // Sampled single scattering (volumeDirect="sampled") at jittered steps along the ray.
+  Color sampledSingleScattering(const Scene& scene, const Ray& ray, float tMax,
+                                const Medium& medium, Rng& rng) const;
+  void prepareBeams();
   Color directSurface(const Scene& scene, const SurfaceHit& hit, const Frame& frame, const Vec3& wo,
                       const Medium* medium, Rng& rng) const;
 
@@ -37,11 +48,15 @@ class PhotonMapperIntegrator final : public Integrator {
   std::array<uint64_t, kMapKinds> wanted_;
   int directSamples_, glossySamples_, maxDepth_, rrDepth_, lookupSize_, volumeLookupSize_;
   float globalRadiusFrac_, causticRadiusFrac_, volumeRadiusFrac_, stepParam_;
-  bool hideEmitters_, sampledDirect_;
-  std::string volumeEstimate_;
+  float radiusScale_, alpha_;
+  bool hideEmitters_, sampledDirect_, beam_, fixedRadii_, biweight_;
+  std::string volumeEstimate_, beamQueryName_;
   // Per pass.
   PhotonTracingResult photons_;
-  float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0;
+  float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0, shrink_ = 1;
+  std::vector<float> radii_;
+  std::unique_ptr<BeamQuery> beams_;
+  double beamBuildSeconds_ = 0;
   // Totals over passes.
   uint64_t emitted_ = 0;
   double traceSeconds_ = 0, buildSeconds_ = 0;

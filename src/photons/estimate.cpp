@@ -1,21 +1,27 @@
 #include "photons/estimate.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 namespace haze {
 
 Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, const Vec3& x,
-                             const Vec3& wo, int k, float maxRadius2, KnnResult& scratch) {
+                             const Vec3& wo, int k, float maxRadius2, KnnResult& scratch,
+                             float shrink) {
   if (map.empty()) return Color(0.0f);
   map.knn(x, k, maxRadius2, scratch);
   if (scratch.neighbors.empty() || !(scratch.radius2 < kInfinity)) return Color(0.0f);
+  const float r2 = scratch.radius2 * shrink * shrink;
   Color sum(0.0f);
   for (const Neighbor& n : scratch.neighbors) {
+    if (shrink < 1.0f && !(n.d2 < r2)) continue;
     const Photon& ph = map[n.index];
     sum += ph.power * phase.eval(wo, ph.direction());
   }
   // Constant kernel over the sphere: K3 = 1 / (4/3 pi r^3).
-  float r3 = scratch.radius2 * std::sqrt(scratch.radius2);
+  float r3 = r2 * std::sqrt(r2);
   return sum * (3.0f / (4.0f * kPi * r3));
 }
 
@@ -39,6 +45,43 @@ Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const Surf
   }
   // Constant kernel over the disc: K2 = 1 / (pi r^2) (Jensen 1996).
   return sum / (kPi * scratch.radius2);
+}
+
+std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, float scale) {
+  std::vector<float> radii(map.size(), 0.0f);
+  const float maxR2 = maxRadius < kInfinity ? maxRadius * maxRadius : kInfinity;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, map.size(), 1024), [&](const auto& r) {
+    KnnResult res;
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      map.knn(map[i].p, k, maxR2, res);
+      float radius = std::sqrt(res.radius2);
+      radii[i] = radius < kInfinity ? radius * scale : 0.0f;
+    }
+  });
+  return radii;
+}
+
+Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
+                           const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
+                           BeamKernel kernel, std::vector<BeamHit>& scratch) {
+  scratch.clear();
+  query.query(ray, 0.0f, tMax, scratch);
+  const PhaseFunction& phase = medium.phase();
+  const Vec3 wo = -ray.d;
+  Rng unused;
+  Color sum(0.0f);
+  for (const BeamHit& h : scratch) {
+    const Photon& ph = map[h.index];
+    float r2 = radii[h.index] * radii[h.index];
+    float w = 1.0f / (kPi * r2);
+    if (kernel == BeamKernel::Biweight) {
+      float u = 1.0f - h.d2 / r2;
+      w *= 3.0f * u * u;
+    }
+    Color tr = medium.transmittance(ray, h.t, unused);
+    sum += tr * ph.power * (phase.eval(wo, ph.direction()) * w);
+  }
+  return sum;
 }
 
 }  // namespace haze

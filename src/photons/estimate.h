@@ -2,8 +2,10 @@
 // hand-placed photons.
 #pragma once
 #include "geometry/accel.h"
+#include "photons/beam_query.h"
 #include "photons/photon_map.h"
 #include "scene/bsdf.h"
+#include "scene/medium.h"
 #include "scene/phase.h"
 
 namespace haze {
@@ -12,8 +14,11 @@ namespace haze {
 //   sum_p p(wo, w_p) Phi_p / (4/3 pi r^3)
 // over the photons strictly inside r, the distance to the k-th nearest (or the maximum
 // radius when fewer are found) (DESIGN.md's convention; Jensen & Christensen 1998).
+// shrink < 1 (progressive passes) estimates over the ball of radius shrink * r instead,
+// counting only the photons inside it.
 Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, const Vec3& x,
-                             const Vec3& wo, int k, float maxRadius2, KnnResult& scratch);
+                             const Vec3& wo, int k, float maxRadius2, KnnResult& scratch,
+                             float shrink = 1.0f);
 
 // Reflected radiance at a surface point toward wo from the k nearest surface photons
 // within sqrt(maxRadius2): sum_p f_r(wo, w_p) Phi_p / (pi r^2), f_r = BSDF eval / |cos|,
@@ -21,5 +26,23 @@ Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, c
 Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const SurfaceHit& hit,
                               const Frame& frame, const Vec3& wo, int k, float maxRadius2,
                               KnnResult& scratch);
+
+// Each photon's radius for the beam estimate: the distance to its k-th nearest photon
+// (itself included) or maxRadius when fewer than k lie within it (kInfinity: no bound;
+// then 0 for a map of fewer than k photons), times scale. In parallel.
+std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, float scale);
+
+enum class BeamKernel { Constant, Biweight };
+
+// The beam radiance estimate along ray over [0, tMax) in medium (Jarosz, Zwicker &
+// Jensen 2008, eq. 24, with DESIGN.md's power convention in which Phi_p holds
+// sigma_s / sigma_t already):
+//   L_m ~= sum_p Tr(x, x(t_p)) p(w, w_p) Phi_p K2(d_p, r_p)
+// over the photons whose disc the segment crosses; query was built from the map's
+// photons in order with the given radii. Kernels normalised over the disc: constant
+// 1 / (pi r^2), biweight 3 / (pi r^2) (1 - d^2 / r^2)^2.
+Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
+                           const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
+                           BeamKernel kernel, std::vector<BeamHit>& scratch);
 
 }  // namespace haze

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Equal-time comparison of the volume estimators (issue 4):
+#   bench/equal-time.sh SCENE SECONDS [RES]
+# Renders a long volpath reference once (cached under out/, keyed by the scene file's
+# content, the resolution and the sample count), and a second, independent one to
+# measure the reference's own noise; then renders the photon mapper with the march
+# estimate, with the beam estimate, and volpath, SECONDS each with --time, and prints
+# a table: estimator, photons per pass, passes, seconds, RMSE, relMSE, and relMSE ratio
+# of march to it (> 1: better than march).
+#
+# Environment: REF_SPP (default 8192), PASS_SPP (samples per pixel per photon pass,
+# default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value" arguments), THREADS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scene=$1
+T=$2
+res=${3:-96}
+ref_spp=${REF_SPP:-8192}
+pass_spp=${PASS_SPP:-4}
+threads=${THREADS:-$(nproc)}
+haze=build/haze
+mkdir -p out
+name=$(basename "$scene" .xml)
+key=$(sha1sum < "$scene" | cut -c1-12)
+refA=out/ref-$name-$key-$res-$ref_spp-a.pfm
+refB=out/ref-$name-$key-$res-$ref_spp-b.pfm
+for r in "$refA" "$refB"; do
+  if [ ! -f "$r" ]; then
+    seed=1; [ "$r" = "$refB" ] && seed=2
+    echo "rendering the volpath reference $r ($ref_spp spp)..." >&2
+    $haze render "$scene" --integrator volpath -D res="$res" --spp "$ref_spp" --seed $seed \
+      --threads "$threads" -o "$r" -q
+  fi
+done
+json() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | cut -d' ' -f2; }
+$haze diff "$refB" "$refA" --json out/eq-refnoise.json > /dev/null
+floor=$(awk -v r="$(json out/eq-refnoise.json relMSE)" 'BEGIN { printf "%.6f", r / 2 }')
+
+run() {  # label, then haze render arguments
+  local label=$1
+  shift
+  local img=out/eq-$name-$label-$T.pfm st=out/eq-$name-$label-$T.json
+  $haze render "$scene" -D res="$res" --time "$T" --threads "$threads" "$@" -o "$img" \
+    --stats "$st" -q
+  $haze diff "$img" "$refA" --json out/eq-diff.json > /dev/null
+  echo "$label $(json "$st" passes) $(json "$st" render_seconds) $(json out/eq-diff.json rmse)" \
+    "$(json out/eq-diff.json relMSE) $(json "$st" volumePhotons)"
+}
+# shellcheck disable=SC2086
+march=$(run march --integrator photonmapper -D spp="$pass_spp" -P volumeEstimate=march \
+  ${MARCH_PARAMS:-})
+# shellcheck disable=SC2086
+beam=$(run beam --integrator photonmapper -D spp="$pass_spp" -P volumeEstimate=beam \
+  ${BEAM_PARAMS:-})
+vp=$(run volpath --integrator volpath)
+marchRel=$(echo "$march" | cut -d' ' -f5)
+echo
+echo "$name, $T s per estimator, ${res}x${res}, reference volpath $ref_spp spp (its own noise adds ~$floor to every relMSE), $threads threads"
+echo
+echo "| estimator | volume photons per pass | passes | seconds | RMSE | relMSE | march relMSE / this |"
+echo "|---|---|---|---|---|---|---|"
+for line in "$march" "$beam" "$vp"; do
+  read -r label passes secs rmse rel photons <<< "$line"
+  [ "$label" = volpath ] && photons="-"
+  awk -v l="$label" -v p="$photons" -v n="$passes" -v s="$secs" -v e="$rmse" -v r="$rel" \
+    -v m="$marchRel" 'BEGIN { printf "| %s | %s | %d | %.1f | %.5f | %.6f | %.2f |\n", l, p, n, s, e, r, m / r }'
+done

@@ -1,0 +1,38 @@
+// The beam radiance estimate's query (Jarosz, Zwicker & Jensen 2008): every photon
+// sphere a ray segment passes through, with the photon's distance from the ray and its
+// projection on the ray.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace haze {
+
+struct BeamHit {
+  uint32_t index;  // the photon's index in the arrays the structure was built from
+  float t;         // the photon's projection on the ray: dot(c - o, d)
+  float d2;        // its squared distance from the ray's line: |c - o - t d|^2
+};
+
+// A set of spheres (photon position, radius) queried by ray segments. query() returns
+// every sphere with d2 < r^2 whose projection t lies in [tMin, tMax), in no particular
+// order; ray.d must be unit length.
+class BeamQuery {
+ public:
+  virtual ~BeamQuery() = default;
+  virtual void build(const std::vector<Vec3>& centers, const std::vector<float>& radii) = 0;
+  virtual void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const = 0;
+  virtual size_t bytes() const = 0;  // memory of the structure beside the photons
+  virtual std::string name() const = 0;
+};
+
+// Embree 3 ray-facing discs (RTC_GEOMETRY_TYPE_DISC_POINT, per-point radius) with an
+// intersection filter that records every hit and rejects it, so the traversal goes on.
+std::unique_ptr<BeamQuery> makeEmbreeBeamQuery();
+// haze's own bounding-volume hierarchy over the spheres.
+std::unique_ptr<BeamQuery> makeBvhBeamQuery();
+
+}  // namespace haze

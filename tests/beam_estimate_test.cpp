@@ -1,0 +1,212 @@
+// The beam radiance estimate (issue 4): kernel normalisation, agreement with the march
+// estimate on a uniform photon density, convergence to volpath as photons grow and as
+// progressive passes grow.
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "integrators/photonmapper.h"
+#include "integrators/render.h"
+#include "integrators/volpath.h"
+#include "io/image_compare.h"
+#include "io/scene_loader.h"
+#include "photons/estimate.h"
+
+namespace haze {
+namespace {
+
+struct Beams {
+  PhotonMap map;
+  std::vector<float> radii;
+  std::unique_ptr<BeamQuery> query;
+};
+
+Beams makeBeams(std::vector<Photon> photons, std::vector<float> radii, bool bvh) {
+  Beams b;
+  b.map = PhotonMap(std::move(photons));
+  b.map.build();
+  b.radii = std::move(radii);
+  std::vector<Vec3> centers;
+  for (const Photon& p : b.map.photons()) centers.push_back(p.p);
+  b.query = bvh ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
+  return b;
+}
+
+class BeamKernels : public ::testing::TestWithParam<BeamKernel> {};
+
+TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
+  // One photon of power 1 and radius r at the origin; rays along z at offsets (x, y):
+  // with no attenuation and the isotropic phase the estimate is K2(d, r) / (4 pi).
+  // Summed over a fine grid of offsets it must integrate to 1 / (4 pi).
+  const float r = 0.3f;
+  Beams b = makeBeams({Photon(Vec3(0.0f), Vec3(0, 0, 1), Color(1.0f), 0)}, {}, false);
+  b.radii = {r};
+  b.query->build({Vec3(0.0f)}, b.radii);
+  HomogeneousMedium clear(Color(0.0f), Color(0.0f));
+  std::vector<BeamHit> scratch;
+  const int n = 400;
+  const double h = 2.0 * r / n;
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      Vec3 o(float(-r + (i + 0.5) * h), float(-r + (j + 0.5) * h), -1.0f);
+      Color L = beamRadianceEstimate(b.map, b.radii, *b.query, {o, Vec3(0, 0, 1)}, 2.0f, clear,
+                                     GetParam(), scratch);
+      sum += L.g * h * h;
+    }
+  EXPECT_NEAR(sum * 4.0 * M_PI, 1.0, 3e-3);
+}
+INSTANTIATE_TEST_SUITE_P(Kernels, BeamKernels,
+                         ::testing::Values(BeamKernel::Constant, BeamKernel::Biweight));
+
+TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
+  // 100000 photons uniform in the unit cube, total power 1, isotropic phase, no
+  // attenuation: sigma_s L_i = N Phi / V / (4 pi) = 1 / (4 pi) everywhere, so a
+  // segment of length l inside the cube carries l / (4 pi).
+  const int N = 100000;
+  Rng rng(31);
+  std::vector<Photon> ph;
+  for (int i = 0; i < N; ++i) {
+    Vec3 p(rng.next1D(), rng.next1D(), rng.next1D());
+    Vec3 d = normalize(Vec3(rng.next1D() - 0.5f, rng.next1D() - 0.5f, rng.next1D() - 0.5f));
+    ph.emplace_back(p, d, Color(1.0f / N), 0);
+  }
+  Beams b = makeBeams(ph, {}, false);
+  const int k = 60;
+  b.radii = adaptiveRadii(b.map, k, kInfinity, 1.0f);
+  std::vector<Vec3> centers;
+  for (const Photon& p : b.map.photons()) centers.push_back(p.p);
+  b.query->build(centers, b.radii);
+  HomogeneousMedium clear(Color(0.0f), Color(0.0f));
+  IsotropicPhase iso;
+  const float len = 0.5f;
+  const double expected = len / (4.0 * M_PI);
+  const int rays = 200;
+  double beamSum = 0, beamSum2 = 0, marchSum = 0, marchSum2 = 0;
+  std::vector<BeamHit> scratch;
+  KnnResult knn;
+  for (int i = 0; i < rays; ++i) {
+    Vec3 o(0.25f + 0.5f * rng.next1D(), 0.25f + 0.5f * rng.next1D(), 0.25f);
+    Vec3 d = normalize(Vec3(0.2f * (rng.next1D() - 0.5f), 0.2f * (rng.next1D() - 0.5f), 1.0f));
+    double beam = beamRadianceEstimate(b.map, b.radii, *b.query, {o, d}, len, clear,
+                                       BeamKernel::Constant, scratch)
+                      .g;
+    const float dt = 0.02f;
+    double march = 0;
+    for (float t = rng.next1D() * dt; t < len; t += dt)
+      march += volumeRadianceEstimate(b.map, iso, o + d * t, -d, k, kInfinity, knn).g * dt;
+    beamSum += beam;
+    beamSum2 += beam * beam;
+    marchSum += march;
+    marchSum2 += march * march;
+  }
+  auto stats = [&](double s, double s2) {
+    double m = s / rays;
+    return std::make_pair(m, std::sqrt(std::max(0.0, s2 / rays - m * m) / rays));
+  };
+  auto [beam, beamSe] = stats(beamSum, beamSum2);
+  auto [march, marchSe] = stats(marchSum, marchSum2);
+  // The rays sweep about an eighth of the cube: the photon set's own Poisson noise there
+  // is shared by both estimates and adds ~1/sqrt(N/8) relative.
+  double setNoise = expected / std::sqrt(N / 8.0);
+  std::printf("[ figures  ] uniform density: beam %.5f +- %.5f, march %.5f +- %.5f, exact %.5f\n",
+              beam, beamSe, march, marchSe, expected);
+  EXPECT_NEAR(beam, expected, 4 * std::hypot(beamSe, setNoise));
+  EXPECT_NEAR(march, expected, 4 * std::hypot(marchSe, setNoise));
+  EXPECT_NEAR(beam, march, 4 * std::hypot(beamSe, marchSe) + 2 * setNoise);
+}
+
+// --- convergence to volpath on the Smoky Cornell Box ---
+std::unique_ptr<PhotonMapperIntegrator> beamMapper(long long photons, float alpha = 0.5f) {
+  Properties p("integrator", "photonmapper", {});
+  p.set("volumeEstimate", Properties::Kind::String, std::string("beam"), {});
+  p.set("volumePhotons", Properties::Kind::Integer, photons, {});
+  p.set("globalPhotons", Properties::Kind::Integer, photons, {});
+  p.set("alpha", Properties::Kind::Float, double(alpha), {});
+  return std::make_unique<PhotonMapperIntegrator>(p);
+}
+
+// The mean of `passes` passes of sppPerPass samples each, every pass with new photons.
+Image renderPasses(const Scene& scene, Integrator& integ, int passes, int sppPerPass,
+                   uint64_t seed) {
+  const Camera& cam = *scene.camera;
+  Image img;
+  img.width = cam.width();
+  img.height = cam.height();
+  std::vector<Color> sum(size_t(img.width) * size_t(img.height), Color(0.0f));
+  for (int pass = 0; pass < passes; ++pass) {
+    integ.beginPass(scene, pass, seed);
+    tbb::parallel_for(0, img.height, [&](int y) {
+      for (int x = 0; x < img.width; ++x) {
+        size_t pix = size_t(y) * size_t(img.width) + size_t(x);
+        for (int s = 0; s < sppPerPass; ++s) {
+          Rng rng(mixSeed(seed, pix, uint64_t(pass * sppPerPass + s)));
+          Vec2 off = scene.film.filter.sampleOffset(rng);
+          Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
+          sum[pix] += integ.Li(scene, ray, rng);
+        }
+      }
+    });
+  }
+  img.pixels.resize(sum.size());
+  for (size_t i = 0; i < sum.size(); ++i) img.pixels[i] = sum[i] / float(passes * sppPerPass);
+  return img;
+}
+
+class BeamConvergence : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "24"}})
+                 .release();
+    VolPathIntegrator volpath(Properties("integrator", "volpath", {}));
+    RenderOptions opt;
+    opt.spp = 4096;
+    opt.seed = 1;
+    RenderStats st;
+    ref_ = new Image(render(*scene_, volpath, opt, st));
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    delete ref_;
+  }
+  static Scene* scene_;
+  static Image* ref_;
+};
+Scene* BeamConvergence::scene_ = nullptr;
+Image* BeamConvergence::ref_ = nullptr;
+
+TEST_F(BeamConvergence, ErrorFallsAsPhotonsGrow) {
+  double prev = 1e30, prevBias = 1e30;
+  for (long long n : {16000, 64000, 256000}) {
+    auto pm = beamMapper(n);
+    Image img = renderPasses(*scene_, *pm, 1, 64, 2);
+    ImageDiff d = compareImages(img, *ref_, nullptr);
+    std::printf("[ figures  ] beam, %6lld photons per map: relMSE %.5f, mean bias %+.5f\n", n,
+                d.relMse, d.meanBias);
+    EXPECT_LT(d.relMse, prev);
+    EXPECT_LT(std::abs(d.meanBias), prevBias);
+    prev = d.relMse;
+    prevBias = std::abs(d.meanBias);
+  }
+}
+
+TEST_F(BeamConvergence, ProgressivePassesConverge) {
+  // 16000 photons per pass, radii shrinking as i^((alpha - 1) / 2): the mean of 1, 4, 16
+  // passes (each 4 samples per pixel) approaches the reference.
+  double prev = 1e30;
+  for (int passes : {1, 4, 16}) {
+    auto pm = beamMapper(16000);
+    Image img = renderPasses(*scene_, *pm, passes, 4, 3);
+    ImageDiff d = compareImages(img, *ref_, nullptr);
+    std::printf(
+        "[ figures  ] progressive beam, %2d passes of 16000 photons: relMSE %.5f, mean "
+        "bias %+.5f, last radius scale %.3f\n",
+        passes, d.relMse, d.meanBias, pm->progressiveScale());
+    EXPECT_LT(d.relMse, prev);
+    prev = d.relMse;
+  }
+}
+
+}  // namespace
+}  // namespace haze
