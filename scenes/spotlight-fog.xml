@@ -2,7 +2,8 @@
 <!-- Spotlight in fog: a spot light shining down through homogeneous fog onto a diffuse
      floor, with a floating box and a sphere inside its cone, so that the light cone,
      the shafts of shadow the occluders cut out of it, and the lit floor dominate. The
-     camera stands in the fog. The scene of the beam radiance estimate's equal-time
+     camera stands in the fog; the light is just above its view, so that no camera ray
+     passes arbitrarily close to it. The scene of the beam radiance estimate's equal-time
      comparison (issue 4). -->
 <scene version="0.6.0">
   <default name="spp" value="64"/>
@@ -37,9 +38,9 @@
 
   <emitter type="spot">
     <transform name="toWorld">
-      <lookat origin="-0.6, 4.6, -0.4" target="0.2, 0, 0.2" up="0, 0, 1"/>
+      <lookat origin="-0.6, 5.6, -0.4" target="0.2, 0, 0.2" up="0, 0, 1"/>
     </transform>
-    <rgb name="intensity" value="120, 105, 80"/>
+    <rgb name="intensity" value="180, 160, 120"/>
     <float name="cutoffAngle" value="28"/>
     <float name="beamWidth" value="22"/>
     <ref id="fog"/>

@@ -1,41 +1,55 @@
 // haze's own BVH for the beam query: a 4-wide bounding-volume hierarchy over the photon
-// spheres, built with binned SAH (parallel, deterministic), tested four boxes or four
-// spheres at a time (SSE, with a scalar fallback of the same semantics).
+// spheres, tested four boxes or four spheres at a time (SSE, with a scalar fallback of
+// the same semantics), built in parallel and deterministically.
 //
-// Why the box test needs no widening: a sphere is reported when its projection t lies in
-// [tMin, tMax) and d2 < r^2, so the ray's point at t is inside the sphere, which is
-// inside every box above it; the segment [tMin, tMax] itself therefore meets those
-// boxes. The boxes and the segment are widened by a few ulps against rounding only.
+// Why the box test needs no widening by the radius: a sphere is reported when its
+// projection t lies in [tMin, tMax) and d2 < r^2, so the ray's point at t is inside the
+// sphere, which is inside every box above it; the segment [tMin, tMax] itself therefore
+// meets those boxes. Boxes and segment are widened by a few ulps against rounding only.
+//
+// The tree: median splits by count, at multiples of four spheres, along the widest axis
+// of the centres (ties by index), two levels per node. All leaves but the last hold four
+// spheres, leaf i holds spheres 4i .. 4i + 3 of the reordered set, and the layout (nodes
+// in depth-first order) follows from the input alone, so the structure is the same for
+// any thread count. In haze's measurements this answers the query faster than binned
+// SAH, and leaves of four faster than leaves of eight: with the adaptive radius the
+// boxes are dominated by the radii.
 //
 // Layout: nodes of 128 bytes (the six bounds of four children, SoA, and four child
-// references); leaves of up to four spheres, one 64-byte packet (x[4], y[4], z[4],
-// r2[4]) in leaf order, with the photons' original indices in a parallel array.
+// references); leaves are packets of four spheres (x[4], y[4], z[4], r2[4], 64 bytes),
+// the photons' original indices in a parallel array. Large arrays ask for transparent
+// huge pages (fewer TLB misses in the query, far fewer page faults in the build).
+//
+// The query is branch-free where it can be: hit children are appended to the node stack
+// or to a batch of leaves by masked stores, nodes pass through a ring of prefetched ones
+// before they are tested, the leaves of a batch are tested with prefetching, and hits are
+// appended to a local buffer by masked stores.
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
+#include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <limits>
+#include <map>
+#include <new>
 #include <stdexcept>
+#include <utility>
 
 #include "photons/beam_query.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace haze {
-#ifdef HAZE_BVH_STATS
-size_t gNodes, gLeaves, gHits, gPackets;
-double gFill;
-#define STAT(x) x
-#else
-#define STAT(x)
-#endif
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -98,6 +112,67 @@ inline unsigned maskHit(F4 t, F4 lo, F4 hi, F4 d2, F4 r2) {
 }
 #endif
 
+inline void prefetch(const void* p) {
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
+// ---- Storage ------------------------------------------------------------------------
+// An uninitialised array of a trivial type, 64-byte aligned; from 4 MiB on, 2 MiB
+// aligned and advised to be backed by huge pages.
+template <class T>
+class BigArray {
+ public:
+  BigArray() = default;
+  explicit BigArray(size_t n) : n_(n) {
+    if (n == 0) return;
+    size_t bytes = n * sizeof(T);
+    if (bytes >= kHugeFrom) {
+      bytes = (bytes + kHuge - 1) / kHuge * kHuge;
+      p_ = static_cast<T*>(std::aligned_alloc(kHuge, bytes));
+      if (!p_) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+      madvise(p_, bytes, MADV_HUGEPAGE);
+#endif
+    } else {
+      p_ = static_cast<T*>(::operator new(bytes, std::align_val_t(64)));
+    }
+  }
+  BigArray(BigArray&& o) noexcept : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+  BigArray& operator=(BigArray&& o) noexcept {
+    if (this != &o) {
+      release();
+      p_ = std::exchange(o.p_, nullptr);
+      n_ = std::exchange(o.n_, 0);
+    }
+    return *this;
+  }
+  ~BigArray() { release(); }
+  T* data() { return p_; }
+  const T* data() const { return p_; }
+  size_t size() const { return n_; }
+  T& operator[](size_t i) { return p_[i]; }
+  const T& operator[](size_t i) const { return p_[i]; }
+
+ private:
+  static constexpr size_t kHuge = size_t(2) << 20, kHugeFrom = size_t(4) << 20;
+  void release() {
+    if (!p_) return;
+    if (n_ * sizeof(T) >= kHugeFrom) {
+      std::free(p_);
+    } else {
+      ::operator delete(p_, std::align_val_t(64));
+    }
+    p_ = nullptr;
+    n_ = 0;
+  }
+  T* p_ = nullptr;
+  size_t n_ = 0;
+};
+
 // ---- The hierarchy ----------------------------------------------------------------
 // Bounds of four children: b[0] lo x, b[1] hi x, b[2] lo y, b[3] hi y, b[4] lo z,
 // b[5] hi z. An empty slot has lo = +inf, hi = -inf, which no ray meets.
@@ -107,14 +182,16 @@ struct alignas(64) Node4 {
 };
 static_assert(sizeof(Node4) == 128);
 
-// A child reference: a node index, or kLeaf | packet index (one packet per leaf).
+constexpr uint32_t kPacket = 4;  // spheres per leaf
+// A child reference: a node index, or kLeaf | leaf index.
 constexpr uint32_t kLeaf = 0x80000000u;
-constexpr uint32_t kMaxPackets = kLeaf - 1;
-constexpr int kLeafSize = 4;
 
 struct alignas(64) Packet {
   float x[4], y[4], z[4], r2[4];  // an unused lane has r2 = -1: never hit
 };
+
+// The binary tree's halvings give a BVH4 at most this deep.
+constexpr int kMaxDepth = 32;
 
 // ---- Build --------------------------------------------------------------------------
 struct Prim {
@@ -128,45 +205,15 @@ struct Box {
     lo = min4(lo, b.lo);
     hi = max4(hi, b.hi);
   }
-  float halfArea() const {
-    alignas(16) float l[4], h[4];
-    store4(l, lo);
-    store4(h, hi);
-    float dx = h[0] - l[0], dy = h[1] - l[1], dz = h[2] - l[2];
-    if (!(dx >= 0)) return 0.0f;
-    return dx * dy + dy * dz + dz * dx;
-  }
 };
 
-// The sphere's box, widened by a few ulps so that rounding in the traversal's slab test
-// never culls a sphere the exact test would accept.
-inline Box primBox(const Prim& p) {
-  F4 c = loadu4(p.c);
-  alignas(16) float a[4];
-  store4(a, c);
-  float r = std::max(p.c[3], 0.0f);
-  float m = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(a[2])});
-  F4 pad = splat(r + (r + m) * 1e-6f);
-  return {c - pad, c + pad};
-}
-
-struct BNode {
-  Box box;
-  const BNode* kid[2] = {nullptr, nullptr};  // both null in a leaf
-  uint32_t begin = 0, count = 0;
-};
-
-constexpr int kBins = 32;
-constexpr int kMaxSahDepth = 48;  // then median splits, so that the depth stays bounded
-constexpr uint32_t kParallelBinning = 1u << 17;
-constexpr uint32_t kParallelSplit = 4096;
-
-// Bounds of the boxes and of the centres of a range of prims.
+// Bounds of the spheres and of the centres of a range of prims.
 struct RangeBounds {
   Box box, centers;
   void add(const Prim& p) {
-    box.expand(primBox(p));
-    F4 c = loadu4(p.c);
+    F4 c = loadu4(p.c), r = splat(std::max(p.c[3], 0.0f));
+    box.lo = min4(box.lo, c - r);
+    box.hi = max4(box.hi, c + r);
     centers.lo = min4(centers.lo, c);
     centers.hi = max4(centers.hi, c);
   }
@@ -176,280 +223,295 @@ struct RangeBounds {
   }
 };
 
-struct Binner {
-  int axis[3];
-  int axes = 0;
-  float lo[3], scale[3];
-  int bin(const Prim& p, int a) const {
-    int k = int((p.c[axis[a]] - lo[a]) * scale[a]);
-    return std::clamp(k, 0, kBins - 1);
+constexpr uint32_t kParallelPass = 1u << 16;
+constexpr uint32_t kParallelTask = 1u << 12;
+
+inline uint32_t packetsOf(uint32_t n) { return (n + kPacket - 1) / kPacket; }
+
+// The tree is a complete 4-ary one but for its last branches: a node over p > 1 packets
+// has ceil(p / u) children of u packets, the last one of the rest, with u the largest
+// power of 4 below p. So (almost) all nodes have four children, whereas halving twice
+// leaves many with two when p is not near a power of 4.
+inline uint32_t childUnit(uint32_t p) {
+  uint32_t u = 1;
+  while (4 * uint64_t(u) < p) u *= 4;
+  return u;
+}
+
+// A range of prims: [begin, end), with its bounds.
+struct Range {
+  uint32_t begin, end;
+  RangeBounds rb;
+  uint32_t size() const { return end - begin; }
+};
+
+// The order of the splits: by one coordinate, ties by index (a strict total order, so
+// the split depends on the input alone).
+struct AxisLess {
+  int axis;
+  bool operator()(const Prim& a, const Prim& b) const {
+    float x = a.c[axis], y = b.c[axis];
+    return (x < y) | ((x == y) & (a.index < b.index));
   }
 };
 
-struct Bins {
-  Box box[3][kBins];
-  uint32_t count[3][kBins] = {};
-  void add(const Binner& b, const Prim& p) {
-    Box pb = primBox(p);
-    for (int a = 0; a < b.axes; ++a) {
-      int k = b.bin(p, a);
-      box[a][k].expand(pb);
-      ++count[a][k];
+// Moves the prims for which pred holds to the front, without branches; returns their
+// number.
+template <class Pred>
+uint32_t partitionBy(Prim* a, uint32_t n, Pred pred) {
+  uint32_t s = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Prim x = a[i];
+    const bool b = pred(x);
+    a[i] = a[s];
+    a[s] = x;
+    s += uint32_t(b);
+  }
+  return s;
+}
+
+// Reorders a[0, n) so that a[0, k) holds the k smallest in AxisLess{axis}: Floyd and
+// Rivest's selection, with two pivots from a sample bracketing rank k and branch-free
+// partitions (about 1.5 n moves); std::nth_element finishes small ranges.
+void select(Prim* a, uint32_t n, uint32_t k, int axis) {
+  const AxisLess less{axis};
+  uint32_t lo = 0, hi = n;  // rank k lies in [lo, hi)
+  for (int round = 0; round < 8 && hi - lo > 128; ++round) {
+    const uint32_t m = hi - lo;
+    // Samples of 128 (pivots 10 ranks either side) or 32 (4 ranks).
+    const int sampleSize = m >= 8192 ? 128 : 32, spread = m >= 8192 ? 10 : 4;
+    Prim sample[128];
+    for (int i = 0; i < sampleSize; ++i)
+      sample[i] = a[lo + uint32_t((uint64_t(i) * 2 + 1) * m / (2 * uint64_t(sampleSize)))];
+    std::sort(sample, sample + sampleSize, less);
+    const int rank = int(uint64_t(k - lo) * uint64_t(sampleSize) / m);
+    const int r1 = rank - spread, r2 = rank + spread;
+    if (r1 > 0) {
+      const Prim p = sample[r1];
+      const uint32_t below = partitionBy(a + lo, m, [&](const Prim& x) { return less(x, p); });
+      if (k < lo + below) {
+        hi = lo + below;
+        continue;
+      }
+      lo += below;
+    }
+    if (r2 < sampleSize - 1) {
+      const Prim p = sample[r2];
+      const uint32_t upTo =
+          partitionBy(a + lo, hi - lo, [&](const Prim& x) { return !less(p, x); });
+      if (k >= lo + upTo) {
+        lo += upTo;
+        continue;
+      }
+      hi = lo + upTo;
     }
   }
-  void join(const Bins& o, int axes) {
-    for (int a = 0; a < axes; ++a)
-      for (int k = 0; k < kBins; ++k) {
-        box[a][k].expand(o.box[a][k]);
-        count[a][k] += o.count[a][k];
-      }
-  }
-};
-
-// The cost of a leaf of n spheres, in packets.
-inline float packets(uint32_t n) { return float((n + kLeafSize - 1) / kLeafSize); }
+  std::nth_element(a + lo, a + k, a + hi, less);
+}
 
 class Builder {
  public:
-  explicit Builder(std::vector<Prim>& prims) : prims_(prims) {}
+  Builder(BigArray<Prim>& prims, BigArray<Node4>& nodes, const std::map<uint32_t, uint32_t>& count)
+      : prims_(prims), nodes_(nodes), count_(count) {}
 
-  const BNode* build() {
-    RangeBounds rb = bounds(0, uint32_t(prims_.size()));
-    return buildRange(0, uint32_t(prims_.size()), rb, 0);
+  // Node `index` over range r (more than one packet); its subtree takes the indices from
+  // there on, depth first.
+  void build(uint32_t index, const Range& r) {
+    // Children of childUnit(P) packets each, but the last: a split after the first
+    // ceil(c / 2) children, then one in each group of two.
+#ifdef HAZE_HALVE
+    const uint32_t P = packetsOf(r.size());
+    Range kids[4], groups[2];
+    split(r, (P + 1) / 2, groups);
+    const int leftKids = (P + 1) / 2 > 1 ? 2 : 1;
+    const int c = leftKids + (P / 2 > 1 ? 2 : 1);
+    auto pair = [&](const Range& g, Range* out) {
+      uint32_t gp = packetsOf(g.size());
+      if (gp > 1) {
+        split(g, (gp + 1) / 2, out);
+      } else {
+        out[0] = g;
+      }
+    };
+#else
+    const uint32_t unit = childUnit(packetsOf(r.size()));
+    const int c = int((packetsOf(r.size()) + unit - 1) / unit);
+    Range kids[4], groups[2];
+    split(r, unit * uint32_t((c + 1) / 2), groups);
+    auto pair = [&](const Range& g, Range* out) {
+      if (packetsOf(g.size()) > unit) {
+        split(g, unit, out);
+      } else {
+        out[0] = g;
+      }
+    };
+    const int leftKids = (c + 1) / 2;
+#endif
+    if (r.size() >= kParallelTask) {
+      tbb::parallel_invoke([&] { pair(groups[0], kids); },
+                           [&] { pair(groups[1], kids + leftKids); });
+    } else {
+      pair(groups[0], kids);
+      pair(groups[1], kids + leftKids);
+    }
+    const int k = c;
+
+    Node4& nd = nodes_[index];
+    uint32_t next = index + 1, first[4] = {};
+    for (int i = 0; i < 4; ++i) {
+      alignas(16) float lo[4] = {kInf, kInf, kInf, kInf}, hi[4] = {-kInf, -kInf, -kInf, -kInf};
+      nd.child[i] = 0;
+      if (i < k) {
+        store4(lo, kids[i].rb.box.lo);
+        store4(hi, kids[i].rb.box.hi);
+        if (kids[i].size() <= kPacket) {
+          nd.child[i] = kLeaf | kids[i].begin / kPacket;
+        } else {
+          nd.child[i] = first[i] = next;
+          next += count_.at(packetsOf(kids[i].size()));
+        }
+      }
+      for (int a = 0; a < 3; ++a) {
+        // Widened by a few ulps, so that rounding in the slab test never culls a sphere
+        // the exact test accepts.
+        float pad = i < k ? std::max(std::abs(lo[a]), std::abs(hi[a])) * 1e-6f : 0.0f;
+        nd.b[2 * a][i] = lo[a] - pad;
+        nd.b[2 * a + 1][i] = hi[a] + pad;
+      }
+    }
+    auto child = [&](int i) {
+      if (kids[i].size() > kPacket) build(first[i], kids[i]);
+    };
+    if (r.size() >= kParallelTask) {
+      tbb::parallel_invoke([&] { child(0); }, [&] { child(1); }, [&] {
+        if (k > 2) child(2);
+      }, [&] {
+        if (k > 3) child(3);
+      });
+    } else {
+      for (int i = 0; i < k; ++i) child(i);
+    }
   }
 
- private:
-  // min/max and integer counts are associative, so the parallel reductions give the
-  // same bounds and bins for any thread count and partitioning.
+  // min/max are associative, so the parallel reduction gives the same bounds for any
+  // thread count and partitioning.
   RangeBounds bounds(uint32_t begin, uint32_t end) const {
     auto body = [this](const tbb::blocked_range<uint32_t>& r, RangeBounds acc) {
       for (uint32_t i = r.begin(); i < r.end(); ++i) acc.add(prims_[i]);
       return acc;
     };
-    if (end - begin < kParallelBinning) return body({begin, end}, RangeBounds{});
-    return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), RangeBounds{},
-                                body, [](RangeBounds a, const RangeBounds& b) {
-                                  a.join(b);
-                                  return a;
-                                });
+    if (end - begin < kParallelPass) return body({begin, end}, RangeBounds{});
+    return tbb::parallel_reduce(
+        tbb::blocked_range<uint32_t>(begin, end, 1u << 14), RangeBounds{}, body,
+        [](RangeBounds a, const RangeBounds& b) {
+          a.join(b);
+          return a;
+        });
   }
 
-  Bins bin(uint32_t begin, uint32_t end, const Binner& b) const {
-    auto body = [this, &b](const tbb::blocked_range<uint32_t>& r, Bins acc) {
-      for (uint32_t i = r.begin(); i < r.end(); ++i) acc.add(b, prims_[i]);
-      return acc;
-    };
-    if (end - begin < kParallelBinning) return body({begin, end}, Bins{});
-    return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), Bins{}, body,
-                                [&b](Bins x, const Bins& y) {
-                                  x.join(y, b.axes);
-                                  return x;
-                                });
-  }
-
-  BNode* newNode() { return &arena_.local().emplace_back(); }
-
-  const BNode* buildRange(uint32_t begin, uint32_t end, const RangeBounds& rb, int depth) {
-    BNode* node = newNode();
-    node->box = rb.box;
-    node->begin = begin;
-    node->count = end - begin;
-    const uint32_t n = end - begin;
-    if (n <= uint32_t(kLeafSize)) return node;
-
+ private:
+  // Splits r after its first `packets` packets, along the widest axis of its centres.
+  void split(const Range& r, uint32_t packets, Range* out) {
     alignas(16) float clo[4], chi[4];
-    store4(clo, rb.centers.lo);
-    store4(chi, rb.centers.hi);
-    Binner binner;
-    for (int a = 0; a < 3; ++a) {
-      float ext = chi[a] - clo[a];
-      if (ext > 0 && std::isfinite(ext)) {
-        binner.axis[binner.axes] = a;
-        binner.lo[binner.axes] = clo[a];
-        binner.scale[binner.axes] = float(kBins) * (1.0f - 1e-6f) / ext;
-        ++binner.axes;
-      }
-    }
-
-    uint32_t mid = begin + n / 2;
-    bool sah = depth < kMaxSahDepth && binner.axes > 0;
-    if (sah) {
-      Bins bins = bin(begin, end, binner);
-      float best = kInf;
-      int bestAxis = -1, bestSplit = -1;
-      uint32_t bestLeft = 0;
-      for (int a = 0; a < binner.axes; ++a) {
-        // Right-to-left sweep of the costs of the right sides, then left-to-right.
-        float rightCost[kBins];
-        Box acc;
-        uint32_t cnt = 0;
-        for (int k = kBins - 1; k > 0; --k) {
-          acc.expand(bins.box[a][k]);
-          cnt += bins.count[a][k];
-          rightCost[k] = cnt ? acc.halfArea() * packets(cnt) : kInf;
-        }
-        acc = Box{};
-        cnt = 0;
-        for (int k = 0; k < kBins - 1; ++k) {
-          acc.expand(bins.box[a][k]);
-          cnt += bins.count[a][k];
-          if (cnt == 0 || cnt == n) continue;
-          float cost = acc.halfArea() * packets(cnt) + rightCost[k + 1];
-          if (cost < best) {
-            best = cost;
-            bestAxis = a;
-            bestSplit = k;
-            bestLeft = cnt;
-          }
-        }
-      }
-      if (bestAxis < 0) {
-        sah = false;
-      } else {
-        const Binner& b = binner;
-        const int a = bestAxis, s = bestSplit;
-        Prim* first = prims_.data() + begin;
-        std::partition(first, prims_.data() + end,
-                       [&b, a, s](const Prim& p) { return b.bin(p, a) <= s; });
-        mid = begin + bestLeft;
-      }
-    }
-    if (!sah) {
-      // Median along the widest axis of the centres; ties by index, so the order is
-      // fixed by the input alone.
-      int axis = 0;
-      for (int a = 1; a < 3; ++a)
-        if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
-      std::nth_element(prims_.begin() + begin, prims_.begin() + mid, prims_.begin() + end,
-                       [axis](const Prim& p, const Prim& q) {
-                         if (p.c[axis] != q.c[axis]) return p.c[axis] < q.c[axis];
-                         return p.index < q.index;
-                       });
-    }
-
-    const BNode* kids[2];
-    auto left = [&] { kids[0] = buildRange(begin, mid, bounds(begin, mid), depth + 1); };
-    auto right = [&] { kids[1] = buildRange(mid, end, bounds(mid, end), depth + 1); };
-    if (n >= kParallelSplit) {
+    store4(clo, r.rb.centers.lo);
+    store4(chi, r.rb.centers.hi);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (chi[a] - clo[a] > chi[axis] - clo[axis]) axis = a;
+    const uint32_t mid = r.begin + packets * kPacket;
+    select(prims_.data() + r.begin, r.size(), mid - r.begin, axis);
+    auto left = [&] { out[0] = {r.begin, mid, bounds(r.begin, mid)}; };
+    auto right = [&] { out[1] = {mid, r.end, bounds(mid, r.end)}; };
+    if (r.size() >= kParallelTask) {
       tbb::parallel_invoke(left, right);
     } else {
       left();
       right();
     }
-    node->kid[0] = kids[0];
-    node->kid[1] = kids[1];
-    return node;
   }
 
-  std::vector<Prim>& prims_;
-  // Nodes live in per-thread deques (stable addresses) until they are flattened.
-  tbb::enumerable_thread_specific<std::deque<BNode>> arena_;
+  BigArray<Prim>& prims_;
+  BigArray<Node4>& nodes_;
+  const std::map<uint32_t, uint32_t>& count_;
 };
 
+// The number of nodes of the subtree over p > 1 packets, memoised (the splits reach at
+// most two values of p per level).
+uint32_t countNodes(uint32_t p, std::map<uint32_t, uint32_t>& memo) {
+  auto it = memo.find(p);
+  if (it != memo.end()) return it->second;
+  uint32_t n = 1;
+#ifdef HAZE_HALVE
+  for (uint32_t half : {(p + 1) / 2, p / 2}) {
+    if (half <= 1) continue;
+    for (uint32_t q : {(half + 1) / 2, half / 2})
+      if (q > 1) n += countNodes(q, memo);
+  }
+#else
+  const uint32_t unit = childUnit(p), c = (p + unit - 1) / unit;
+  if (unit > 1) n += (c - 1) * countNodes(unit, memo);
+  if (p - (c - 1) * unit > 1) n += countNodes(p - (c - 1) * unit, memo);
+#endif
+  memo[p] = n;
+  return n;
+}
+
 // ---- The query structure ----------------------------------------------------------
+static_assert(sizeof(BeamHit) == 12 && offsetof(BeamHit, t) == 4 && offsetof(BeamHit, d2) == 8);
+
 class BvhBeamQuery final : public BeamQuery {
  public:
   void build(const std::vector<Vec3>& centers, const std::vector<float>& radii) override {
     if (centers.size() != radii.size())
       throw std::invalid_argument("beam query: as many radii as centres are needed");
-    if (centers.size() >= size_t(kMaxPackets))
-      throw std::length_error("beam query: too many photons");
-    nodes_.clear();
-    nodes_.shrink_to_fit();
-    packets_.clear();
-    packets_.shrink_to_fit();
-    indices_.clear();
-    indices_.shrink_to_fit();
+    if (centers.size() >= size_t(1) << 31)
+      throw std::length_error("beam query: at most 2^31 - 1 photons");
+    nodes_ = {};
+    packets_ = {};
+    indices_ = {};
     root_ = kLeaf;
-    if (centers.empty()) return;
+    const uint32_t n = uint32_t(centers.size());
+    if (n == 0) return;
 
-    std::vector<Prim> prims(centers.size());
-    for (size_t i = 0; i < centers.size(); ++i)
-      prims[i] = {{centers[i].x, centers[i].y, centers[i].z, radii[i]}, uint32_t(i)};
-    Builder builder(prims);
-    const BNode* root = builder.build();
-    // Flattening in depth-first, left-to-right order, so leaves come in the order of
-    // their prims.
-    packets_.reserve((prims.size() + kLeafSize - 1) / kLeafSize + prims.size() / 8);
-    indices_.reserve(packets_.capacity() * kLeafSize);
-    nodes_.reserve(packets_.capacity() / 2);
-    root_ = flatten(root, prims);
-    STAT(gFill = double(prims.size()) / double(packets_.size());)
-  }
-
-  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
-    out.clear();
-    if (packets_.empty() || !(tMin < tMax)) return;
-    // The segment, widened by a few ulps for the box tests only.
-    const float tLo = tMin - std::abs(tMin) * 1e-6f, tHi = tMax + std::abs(tMax) * 1e-6f;
-    const Vec3 o = ray.o, d = ray.d;
-    // 1 / +0 = +inf, so a zero component (of either sign) selects the lo planes as near.
-    const float inv[3] = {1.0f / (d.x == 0 ? 0.0f : d.x), 1.0f / (d.y == 0 ? 0.0f : d.y),
-                          1.0f / (d.z == 0 ? 0.0f : d.z)};
-    const int nearX = inv[0] < 0, nearY = 2 + (inv[1] < 0), nearZ = 4 + (inv[2] < 0);
-    const int farX = nearX ^ 1, farY = nearY ^ 1, farZ = nearZ ^ 1;
-    const F4 ox = splat(o.x), oy = splat(o.y), oz = splat(o.z);
-    const F4 dx = splat(d.x), dy = splat(d.y), dz = splat(d.z);
-    const F4 ix = splat(inv[0]), iy = splat(inv[1]), iz = splat(inv[2]);
-    const F4 tLo4 = splat(tLo), tHi4 = splat(tHi), tMin4 = splat(tMin), tMax4 = splat(tMax);
-    const Node4* nodes = nodes_.data();
-    const Packet* packets = packets_.data();
-    const uint32_t* indices = indices_.data();
-
-    auto leaf = [&](uint32_t ref) {
-      const uint32_t p = ref & ~kLeaf;
-      STAT(++gLeaves; ++gPackets;)
-      const Packet& pk = packets[p];
-      F4 vx = load4(pk.x) - ox, vy = load4(pk.y) - oy, vz = load4(pk.z) - oz;
-      F4 t = vx * dx + vy * dy + vz * dz;
-      F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
-      F4 d2 = ex * ex + ey * ey + ez * ez;
-      unsigned m = maskHit(t, tMin4, tMax4, d2, load4(pk.r2));
-      if (!m) return;
-      alignas(16) float ts[4], d2s[4];
-      store4(ts, t);
-      store4(d2s, d2);
-      do {
-        int i = std::countr_zero(m);
-        m &= m - 1;
-        STAT(++gHits;)
-        out.push_back({indices[size_t(p) * kLeafSize + i], ts[i], d2s[i]});
-      } while (m);
-    };
-
-    // Each node pushes at most three more entries than it pops; the build bounds the
-    // depth by kMaxSahDepth + 32.
-    uint32_t stack[3 * (kMaxSahDepth + 34)];
-    int sp = 0;
-    stack[sp++] = root_;
-    while (sp > 0) {
-      const uint32_t ref = stack[--sp];
-      if (ref & kLeaf) {
-        leaf(ref);
-        continue;
-      }
-      const Node4& nd = nodes[ref];
-      STAT(++gNodes;)
-      // The axis term goes first: a NaN slab (0 * inf) leaves the accumulator as it is.
-      F4 tn = max4((load4(nd.b[nearX]) - ox) * ix, tLo4);
-      F4 tf = min4((load4(nd.b[farX]) - ox) * ix, tHi4);
-      tn = max4((load4(nd.b[nearY]) - oy) * iy, tn);
-      tf = min4((load4(nd.b[farY]) - oy) * iy, tf);
-      tn = max4((load4(nd.b[nearZ]) - oz) * iz, tn);
-      tf = min4((load4(nd.b[farZ]) - oz) * iz, tf);
-      unsigned m = maskLe(tn, tf);
-      while (m) {
-        int i = std::countr_zero(m);
-        m &= m - 1;
-        const uint32_t c = nd.child[i];
-        if (c & kLeaf) {
-          leaf(c);
-        } else {
-          stack[sp++] = c;
+    BigArray<Prim> prims(n);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 1u << 14), [&](const auto& r) {
+      for (uint32_t i = r.begin(); i < r.end(); ++i)
+        prims[i] = {{centers[i].x, centers[i].y, centers[i].z, radii[i]}, i};
+    });
+    const uint32_t packetCount = packetsOf(n);
+    std::map<uint32_t, uint32_t> count;
+    if (packetCount > 1) {
+      nodes_ = BigArray<Node4>(countNodes(packetCount, count));
+      Builder builder(prims, nodes_, count);
+      builder.build(0, {0, n, builder.bounds(0, n)});
+      root_ = 0;
+    }
+    // Leaf i is packet i: spheres 4i .. 4i + 3 in the order the splits left them.
+    packets_ = BigArray<Packet>(packetCount);
+    indices_ = BigArray<uint32_t>(size_t(packetCount) * kPacket);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, packetCount, 1u << 12), [&](const auto& r) {
+      for (uint32_t p = r.begin(); p < r.end(); ++p) {
+        Packet& pk = packets_[p];
+        for (uint32_t i = 0; i < kPacket; ++i) {
+          const uint32_t j = p * kPacket + i;
+          if (j < n) {
+            const Prim& q = prims[j];
+            pk.x[i] = q.c[0];
+            pk.y[i] = q.c[1];
+            pk.z[i] = q.c[2];
+            pk.r2[i] = q.c[3] * q.c[3];
+            indices_[j] = q.index;
+          } else {
+            pk.x[i] = pk.y[i] = pk.z[i] = 0.0f;
+            pk.r2[i] = -1.0f;
+            indices_[j] = 0;
+          }
         }
       }
-    }
+    });
   }
+
+  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override;
 
   size_t bytes() const override {
     return nodes_.size() * sizeof(Node4) + packets_.size() * sizeof(Packet) +
@@ -458,79 +520,144 @@ class BvhBeamQuery final : public BeamQuery {
   std::string name() const override { return "bvh"; }
 
  private:
-  uint32_t flattenLeaf(const BNode* b, const std::vector<Prim>& prims) {
-    const uint32_t p = uint32_t(packets_.size());
-    Packet& pk = packets_.emplace_back();
-    for (int i = 0; i < kLeafSize; ++i) {
-      if (uint32_t(i) < b->count) {
-        const Prim& q = prims[b->begin + uint32_t(i)];
-        pk.x[i] = q.c[0];
-        pk.y[i] = q.c[1];
-        pk.z[i] = q.c[2];
-        pk.r2[i] = q.c[3] * q.c[3];
-        indices_.push_back(q.index);
-      } else {
-        pk.x[i] = pk.y[i] = pk.z[i] = 0.0f;
-        pk.r2[i] = -1.0f;
-        indices_.push_back(0);
-      }
-    }
-    return kLeaf | p;
-  }
-
-  uint32_t flatten(const BNode* b, const std::vector<Prim>& prims) {
-    if (!b->kid[0]) return flattenLeaf(b, prims);
-    // Up to four children: open the inner child of largest area until there are four.
-    const BNode* kids[4] = {b->kid[0], b->kid[1]};
-    int k = 2;
-    while (k < 4) {
-      int best = -1;
-      float bestArea = -1;
-      for (int i = 0; i < k; ++i) {
-        if (!kids[i]->kid[0]) continue;
-        float a = kids[i]->box.halfArea();
-        if (a > bestArea) {
-          bestArea = a;
-          best = i;
-        }
-      }
-      if (best < 0) break;
-      const BNode* open = kids[best];
-      for (int i = k; i > best + 1; --i) kids[i] = kids[i - 1];
-      kids[best] = open->kid[0];
-      kids[best + 1] = open->kid[1];
-      ++k;
-    }
-    const uint32_t index = uint32_t(nodes_.size());
-    nodes_.emplace_back();
-    for (int i = 0; i < 4; ++i) {
-      alignas(16) float lo[4], hi[4];
-      if (i < k) {
-        store4(lo, kids[i]->box.lo);
-        store4(hi, kids[i]->box.hi);
-      } else {
-        std::fill_n(lo, 4, kInf);
-        std::fill_n(hi, 4, -kInf);
-      }
-      Node4& nd = nodes_[index];
-      for (int a = 0; a < 3; ++a) {
-        nd.b[2 * a][i] = lo[a];
-        nd.b[2 * a + 1][i] = hi[a];
-      }
-      nd.child[i] = 0;
-    }
-    for (int i = 0; i < k; ++i) {
-      uint32_t ref = flatten(kids[i], prims);
-      nodes_[index].child[i] = ref;
-    }
-    return index;
-  }
-
-  std::vector<Node4> nodes_;
-  std::vector<Packet> packets_;
-  std::vector<uint32_t> indices_;
-  uint32_t root_ = kLeaf;
+  BigArray<Node4> nodes_;
+  BigArray<Packet> packets_;
+  BigArray<uint32_t> indices_;
+  uint32_t root_ = kLeaf;  // node 0, or leaf 0 when there is a single packet
 };
+
+// Hits collect in a local buffer by masked stores, with the spheres' positions in leaf
+// order; flush() maps those to the photons' indices and appends them to `out`.
+struct HitBuffer {
+  static constexpr int kSize = 512;
+  HitBuffer(std::vector<BeamHit>& o, const uint32_t* ix) : out(o), indices(ix) {}
+  BeamHit hits[kSize + 1];  // one spare: the 16-byte store of the last hit spills over
+  int n = 0;
+  std::vector<BeamHit>& out;
+  const uint32_t* indices;
+
+  void flush() {
+    for (int i = 0; i < n; ++i) hits[i].index = indices[hits[i].index];
+    out.insert(out.end(), hits, hits + n);
+    n = 0;
+  }
+  // Appends the lanes of mask m; the sphere of lane i is at position base + i.
+  void add(unsigned m, uint32_t base, F4 t, F4 d2) {
+#if defined(__SSE2__)
+    __m128 a = _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
+    __m128 b = t.v, c = d2.v, d = _mm_setzero_ps();
+    _MM_TRANSPOSE4_PS(a, b, c, d);
+    float* h = reinterpret_cast<float*>(hits);
+    _mm_storeu_ps(h + 3 * n, a);
+    n += int(m & 1);
+    _mm_storeu_ps(h + 3 * n, b);
+    n += int((m >> 1) & 1);
+    _mm_storeu_ps(h + 3 * n, c);
+    n += int((m >> 2) & 1);
+    _mm_storeu_ps(h + 3 * n, d);
+    n += int(m >> 3);
+#else
+    for (int i = 0; i < 4; ++i) {
+      hits[n] = {base + uint32_t(i), t.v[i], d2.v[i]};
+      n += int((m >> i) & 1);
+    }
+#endif
+  }
+};
+
+// The traversal: leaves are tested in batches of about kBatch, prefetched kLeafPrefetch
+// ahead; nodes are prefetched kLookahead ahead.
+constexpr int kBatch = 64;
+constexpr int kLeafPrefetch = 8;
+constexpr unsigned kLookahead = 8;
+// The stack's bound. While sp < kStackGuard the ring is refilled to kLookahead, else only
+// when it is empty, which is a depth-first traversal. Each node processed pushes at
+// most four references, so sp < kStackGuard + 4 when it turns depth first; the ring's
+// remaining nodes add at most 4 kLookahead, and a depth-first traversal from there at
+// most 3 kMaxDepth + 1 while it stays above (it returns below once that subtree is
+// done, and the ring refills only below kStackGuard).
+constexpr int kStackSize = 1024;
+constexpr int kStackGuard = kStackSize - (3 * kMaxDepth + 4 * int(kLookahead) + 16);
+static_assert(kStackGuard > 256);
+
+void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax,
+                         std::vector<BeamHit>& out) const {
+  out.clear();
+  if (packets_.size() == 0 || !(tMin < tMax)) return;
+  // The segment, widened by a few ulps for the box tests only.
+  const float tLo = tMin - std::abs(tMin) * 1e-6f, tHi = tMax + std::abs(tMax) * 1e-6f;
+  const Vec3 o = ray.o, d = ray.d;
+  // 1 / +0 = +inf, so a zero component (of either sign) selects the lo planes as near.
+  const float inv[3] = {1.0f / (d.x == 0 ? 0.0f : d.x), 1.0f / (d.y == 0 ? 0.0f : d.y),
+                        1.0f / (d.z == 0 ? 0.0f : d.z)};
+  const int nearX = inv[0] < 0, nearY = 2 + (inv[1] < 0), nearZ = 4 + (inv[2] < 0);
+  const int farX = nearX ^ 1, farY = nearY ^ 1, farZ = nearZ ^ 1;
+  const F4 ox = splat(o.x), oy = splat(o.y), oz = splat(o.z);
+  const F4 dx = splat(d.x), dy = splat(d.y), dz = splat(d.z);
+  const F4 ix = splat(inv[0]), iy = splat(inv[1]), iz = splat(inv[2]);
+  const F4 tLo4 = splat(tLo), tHi4 = splat(tHi), tMin4 = splat(tMin), tMax4 = splat(tMax);
+  const Node4* nodes = nodes_.data();
+  const Packet* packets = packets_.data();
+
+  HitBuffer hb(out, indices_.data());
+  uint32_t leaves[kBatch + 4];
+  int nl = 0;
+  // Nodes pass from the stack through a ring of kLookahead prefetched ones, so that the
+  // latency of loading a node is hidden behind the tests of the ones before it.
+  uint32_t stack[kStackSize];
+  int sp = 0;
+  uint32_t ring[kLookahead];
+  unsigned head = 0, tail = 0;  // the ring holds [tail, head), modulo kLookahead
+  if (root_ & kLeaf) {
+    leaves[nl++] = root_;
+  } else {
+    ring[head++] = root_;
+  }
+  for (;;) {
+    while (head != tail && nl <= kBatch - 4) {
+      const Node4& nd = nodes[ring[tail++ % kLookahead]];
+      // The axis term goes first: a NaN slab (0 * inf) leaves the accumulator as it is.
+      F4 tn = max4((load4(nd.b[nearX]) - ox) * ix, tLo4);
+      F4 tf = min4((load4(nd.b[farX]) - ox) * ix, tHi4);
+      tn = max4((load4(nd.b[nearY]) - oy) * iy, tn);
+      tf = min4((load4(nd.b[farY]) - oy) * iy, tf);
+      tn = max4((load4(nd.b[nearZ]) - oz) * iz, tn);
+      tf = min4((load4(nd.b[farZ]) - oz) * iz, tf);
+      const unsigned m = maskLe(tn, tf);
+      for (int i = 0; i < 4; ++i) {
+        const uint32_t c = nd.child[i];
+        const unsigned hit = (m >> i) & 1, leaf = c >> 31;
+        stack[sp] = c;
+        sp += int(hit & ~leaf);
+        leaves[nl] = c;
+        nl += int(hit & leaf);
+      }
+      // Near the stack's capacity, the traversal turns depth first (see kStackGuard).
+      const unsigned ahead = sp < kStackGuard ? kLookahead : 1;
+      while (head - tail < ahead && sp > 0) {
+        const uint32_t r = stack[--sp];
+        prefetch(nodes + r);
+        prefetch(reinterpret_cast<const char*>(nodes + r) + 64);
+        ring[head++ % kLookahead] = r;
+      }
+    }
+    const bool more = head != tail;
+    for (int l = 0; l < nl; ++l) {
+      if (l + kLeafPrefetch < nl) prefetch(packets + (leaves[l + kLeafPrefetch] & ~kLeaf));
+      const uint32_t p = leaves[l] & ~kLeaf;
+      const Packet& pk = packets[p];
+      F4 vx = load4(pk.x) - ox, vy = load4(pk.y) - oy, vz = load4(pk.z) - oz;
+      F4 t = vx * dx + vy * dy + vz * dz;
+      F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
+      F4 d2 = ex * ex + ey * ey + ez * ez;
+      hb.add(maskHit(t, tMin4, tMax4, d2, load4(pk.r2)), p * kPacket, t, d2);
+      if (hb.n > HitBuffer::kSize - int(kPacket)) hb.flush();
+    }
+    nl = 0;
+    if (!more) break;
+  }
+  hb.flush();
+}
 
 }  // namespace
 
