@@ -98,8 +98,8 @@ void BM_BeamQuery(benchmark::State& state, const Structure& st) {
     hits += double(out.size());
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["queries/s"] = benchmark::Counter(double(state.iterations()),
-                                                   benchmark::Counter::kIsRate);
+  state.counters["queries/s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["hits"] = benchmark::Counter(hits, benchmark::Counter::kAvgIterations);
   state.counters["bytes/photon"] = double(q.bytes()) / double(n);
 }
@@ -121,16 +121,14 @@ void BM_BeamBuild(benchmark::State& state, const Structure& st) {
 
 const bool kRegistered = [] {
   for (const Structure& st : kStructures) {
-    benchmark::RegisterBenchmark((std::string("BM_BeamQuery/") + st.name).c_str(),
-                                 BM_BeamQuery, st)
+    benchmark::RegisterBenchmark((std::string("BM_BeamQuery/") + st.name).c_str(), BM_BeamQuery, st)
         ->Arg(100000)
         ->Arg(1000000)
         ->Arg(10000000)
         ->Unit(benchmark::kMicrosecond);
   }
   for (const Structure& st : kStructures) {
-    benchmark::RegisterBenchmark((std::string("BM_BeamBuild/") + st.name).c_str(),
-                                 BM_BeamBuild, st)
+    benchmark::RegisterBenchmark((std::string("BM_BeamBuild/") + st.name).c_str(), BM_BeamBuild, st)
         ->Arg(100000)
         ->Arg(1000000)
         ->Arg(10000000)

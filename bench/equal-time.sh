@@ -8,15 +8,15 @@
 # a table: estimator, photons per pass, passes, seconds, RMSE, relMSE, and relMSE ratio
 # of march to it (> 1: better than march).
 #
-# Environment: REF_SPP (default 8192), PASS_SPP (samples per pixel per photon pass,
-# default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value" arguments), THREADS.
+# Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP (samples per pixel per
+# photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value"
+# arguments), THREADS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=$1
 T=$2
-res=${3:-96}
-ref_spp=${REF_SPP:-8192}
-pass_spp=${PASS_SPP:-4}
+res=${3:-64}
+ref_spp=${REF_SPP:-16384}
 threads=${THREADS:-$(nproc)}
 haze=build/haze
 mkdir -p out
@@ -47,15 +47,16 @@ run() {  # label, then haze render arguments
     "$(json out/eq-diff.json relMSE) $(json "$st" volumePhotons)"
 }
 # shellcheck disable=SC2086
-march=$(run march --integrator photonmapper -D spp="$pass_spp" -P volumeEstimate=march \
+march=$(run march --integrator photonmapper -D spp="${MARCH_SPP:-4}" -P volumeEstimate=march \
   ${MARCH_PARAMS:-})
 # shellcheck disable=SC2086
-beam=$(run beam --integrator photonmapper -D spp="$pass_spp" -P volumeEstimate=beam \
+beam=$(run beam --integrator photonmapper -D spp="${BEAM_SPP:-4}" -P volumeEstimate=beam \
   ${BEAM_PARAMS:-})
 vp=$(run volpath --integrator volpath)
 marchRel=$(echo "$march" | cut -d' ' -f5)
 echo
 echo "$name, $T s per estimator, ${res}x${res}, reference volpath $ref_spp spp (its own noise adds ~$floor to every relMSE), $threads threads"
+echo "march: ${MARCH_SPP:-4} spp per pass ${MARCH_PARAMS:-}; beam: ${BEAM_SPP:-4} spp per pass ${BEAM_PARAMS:-}"
 echo
 echo "| estimator | volume photons per pass | passes | seconds | RMSE | relMSE | march relMSE / this |"
 echo "|---|---|---|---|---|---|---|"

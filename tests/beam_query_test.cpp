@@ -144,9 +144,10 @@ std::vector<Ray> makeRays(uint64_t seed, int n) {
 
 const std::vector<Segment>& segments() {
   static const std::vector<Segment> s = {
-      {0.0f, kInfinity},  {0.0f, 0.25f}, {0.1f, 0.6f}, {0.5f, 0.52f},
-      {1.0f, kInfinity},  {0.0f, 3.0f},  {2.0f, 2.7f},
-      {0.0f, std::numeric_limits<float>::infinity()}};
+      {0.0f, kInfinity}, {0.0f, 0.25f},
+      {0.1f, 0.6f},      {0.5f, 0.52f},
+      {1.0f, kInfinity}, {0.0f, 3.0f},
+      {2.0f, 2.7f},      {0.0f, std::numeric_limits<float>::infinity()}};
   return s;
 }
 
@@ -177,11 +178,10 @@ void checkQuery(const BeamQuery& q, const Photons& p, const Ray& ray, Segment s,
     for (int a = 0; a < 3; ++a) d2 += (v[a] - t * d[a]) * (v[a] - t * d[a]);
     double r2 = double(p.radii[i]) * double(p.radii[i]);
     bool hit = t >= s.tMin && t < s.tMax && d2 < r2;
-    bool nearBoundary = std::abs(d2 - r2) < 1e-4 * r2 || std::abs(t - s.tMin) < 1e-5 ||
-                        std::abs(t - s.tMax) < 1e-5;
+    bool nearBoundary =
+        std::abs(d2 - r2) < 1e-4 * r2 || std::abs(t - s.tMin) < 1e-5 || std::abs(t - s.tMax) < 1e-5;
     // Photons far outside the cylinder cannot be near its boundary either.
-    if (nearBoundary && (d2 < 2 * r2) && t > s.tMin - 1e-5 && t < s.tMax + 1e-5)
-      ++tally.boundary;
+    if (nearBoundary && (d2 < 2 * r2) && t > s.tMin - 1e-5 && t < s.tMax + 1e-5) ++tally.boundary;
     tally.expected += hit;
     bool got = seen[i] > 0;
     if (got != hit) {
@@ -209,10 +209,10 @@ void checkSet(const BeamQuery& q, const Photons& p, uint64_t raySeed, int rays,
       checkQuery(q, p, rs[r], s, out, tally, what);
       if (testing::Test::HasFatalFailure()) return;
     }
-  std::printf("[ %s ] %s: %zu expected hits, %zu photons near the boundary, %zu decided "
-              "differently\n",
-              q.name().c_str(), set.c_str(), tally.expected, tally.boundary,
-              tally.boundaryMismatches);
+  std::printf(
+      "[ %s ] %s: %zu expected hits, %zu photons near the boundary, %zu decided "
+      "differently\n",
+      q.name().c_str(), set.c_str(), tally.expected, tally.boundary, tally.boundaryMismatches);
   EXPECT_GT(tally.expected, size_t(1000)) << set;
   EXPECT_LE(tally.boundaryMismatches, std::max<size_t>(5, tally.expected / 10000)) << set;
 }
@@ -271,8 +271,8 @@ TEST_P(BeamQueryTest, SingleSphere) {
   EXPECT_EQ(out[0].index, 0u);
   EXPECT_FLOAT_EQ(out[0].t, 0.5f);
   EXPECT_FLOAT_EQ(out[0].d2, 0.015625f);
-  EXPECT_EQ(query(Vec3(0, 0.5f, 0.875f), Vec3(1, 0, 0), 0.0f, kInfinity), 0u);  // passes by
-  EXPECT_EQ(query(Vec3(0, 0.5f, 0.5f), Vec3(0, 1, 0), 0.0f, kInfinity), 0u);    // misses
+  EXPECT_EQ(query(Vec3(0, 0.5f, 0.875f), Vec3(1, 0, 0), 0.0f, kInfinity), 0u);   // passes by
+  EXPECT_EQ(query(Vec3(0, 0.5f, 0.5f), Vec3(0, 1, 0), 0.0f, kInfinity), 0u);     // misses
   EXPECT_EQ(query(Vec3(0, 0.5f, 0.625f), Vec3(-1, 0, 0), 0.0f, kInfinity), 0u);  // behind
   EXPECT_EQ(query(Vec3(1, 0.5f, 0.625f), Vec3(-1, 0, 0), 0.0f, kInfinity), 1u);  // from +x
   // [tMin, tMax) is on the projection t = 0.5: half open, although the ray crosses the

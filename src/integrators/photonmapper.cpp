@@ -39,7 +39,7 @@ PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props) {
   radiusScale_ = props.getFloatInRange("radiusScale", 1.0f, 0, 1e6f, true);
   biweight_ = props.getEnum("volumeKernel", "constant", {"constant", "biweight"}) == "biweight";
   alpha_ = props.getFloatInRange("alpha", 0.5f, 0, 1, true);
-  beamQueryName_ = props.getEnum("beamQuery", "embree", {"embree", "bvh"});
+  beamQueryName_ = props.getEnum("beamQuery", "bvh", {"bvh", "embree"});
   props.ignore({"granularity"}, "haze sizes its photon batches itself");
   props.ignore({"maxSpecularDepth"}, "specular chains end by maxDepth and Russian roulette");
   props.checkAllUsed();

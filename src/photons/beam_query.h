@@ -19,7 +19,7 @@ struct BeamHit {
 
 // A set of spheres (photon position, radius) queried by ray segments. query() returns
 // every sphere with d2 < r^2 whose projection t lies in [tMin, tMax), in no particular
-// order; ray.d must be unit length.
+// order, in `out` (cleared first); ray.d must be unit length.
 class BeamQuery {
  public:
   virtual ~BeamQuery() = default;

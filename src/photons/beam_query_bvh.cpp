@@ -7,13 +7,13 @@
 // sphere, which is inside every box above it; the segment [tMin, tMax] itself therefore
 // meets those boxes. Boxes and segment are widened by a few ulps against rounding only.
 //
-// The tree: median splits by count, at multiples of four spheres, along the widest axis
-// of the centres (ties by index), two levels per node. All leaves but the last hold four
-// spheres, leaf i holds spheres 4i .. 4i + 3 of the reordered set, and the layout (nodes
-// in depth-first order) follows from the input alone, so the structure is the same for
-// any thread count. In haze's measurements this answers the query faster than binned
-// SAH, and leaves of four faster than leaves of eight: with the adaptive radius the
-// boxes are dominated by the radii.
+// The tree: splits by count, at multiples of four spheres, along the widest axis of the
+// centres (ties by index), shaped as a complete 4-ary tree but for its last branches
+// (childUnit). All leaves but the last hold four spheres, leaf i holds spheres
+// 4i .. 4i + 3 of the reordered set, and the layout (nodes in depth-first order) follows
+// from the input alone, so the structure is the same for any thread count. In haze's
+// measurements this answers the query faster than binned SAH, and leaves of four faster
+// than leaves of eight: with the adaptive radius the boxes are dominated by the radii.
 //
 // Layout: nodes of 128 bytes (the six bounds of four children, SoA, and four child
 // references); leaves are packets of four spheres (x[4], y[4], z[4], r2[4], 64 bytes),
@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -190,7 +191,7 @@ struct alignas(64) Packet {
   float x[4], y[4], z[4], r2[4];  // an unused lane has r2 = -1: never hit
 };
 
-// The binary tree's halvings give a BVH4 at most this deep.
+// A bound on the depth: ceil(log4(packets)) <= 16.
 constexpr int kMaxDepth = 32;
 
 // ---- Build --------------------------------------------------------------------------
@@ -199,11 +200,12 @@ struct Prim {
   uint32_t index;
 };
 
+// (The accumulator is the second operand of min4/max4 throughout.)
 struct Box {
   F4 lo = splat(kInf), hi = splat(-kInf);  // x, y, z, (unused)
   void expand(const Box& b) {
-    lo = min4(lo, b.lo);
-    hi = max4(hi, b.hi);
+    lo = min4(b.lo, lo);
+    hi = max4(b.hi, hi);
   }
 };
 
@@ -212,10 +214,10 @@ struct RangeBounds {
   Box box, centers;
   void add(const Prim& p) {
     F4 c = loadu4(p.c), r = splat(std::max(p.c[3], 0.0f));
-    box.lo = min4(box.lo, c - r);
-    box.hi = max4(box.hi, c + r);
-    centers.lo = min4(centers.lo, c);
-    centers.hi = max4(centers.hi, c);
+    box.lo = min4(c - r, box.lo);
+    box.hi = max4(c + r, box.hi);
+    centers.lo = min4(c, centers.lo);
+    centers.hi = max4(c, centers.hi);
   }
   void join(const RangeBounds& o) {
     box.expand(o.box);
@@ -319,21 +321,6 @@ class Builder {
   void build(uint32_t index, const Range& r) {
     // Children of childUnit(P) packets each, but the last: a split after the first
     // ceil(c / 2) children, then one in each group of two.
-#ifdef HAZE_HALVE
-    const uint32_t P = packetsOf(r.size());
-    Range kids[4], groups[2];
-    split(r, (P + 1) / 2, groups);
-    const int leftKids = (P + 1) / 2 > 1 ? 2 : 1;
-    const int c = leftKids + (P / 2 > 1 ? 2 : 1);
-    auto pair = [&](const Range& g, Range* out) {
-      uint32_t gp = packetsOf(g.size());
-      if (gp > 1) {
-        split(g, (gp + 1) / 2, out);
-      } else {
-        out[0] = g;
-      }
-    };
-#else
     const uint32_t unit = childUnit(packetsOf(r.size()));
     const int c = int((packetsOf(r.size()) + unit - 1) / unit);
     Range kids[4], groups[2];
@@ -346,7 +333,6 @@ class Builder {
       }
     };
     const int leftKids = (c + 1) / 2;
-#endif
     if (r.size() >= kParallelTask) {
       tbb::parallel_invoke([&] { pair(groups[0], kids); },
                            [&] { pair(groups[1], kids + leftKids); });
@@ -383,11 +369,13 @@ class Builder {
       if (kids[i].size() > kPacket) build(first[i], kids[i]);
     };
     if (r.size() >= kParallelTask) {
-      tbb::parallel_invoke([&] { child(0); }, [&] { child(1); }, [&] {
-        if (k > 2) child(2);
-      }, [&] {
-        if (k > 3) child(3);
-      });
+      tbb::parallel_invoke([&] { child(0); }, [&] { child(1); },
+                           [&] {
+                             if (k > 2) child(2);
+                           },
+                           [&] {
+                             if (k > 3) child(3);
+                           });
     } else {
       for (int i = 0; i < k; ++i) child(i);
     }
@@ -401,12 +389,11 @@ class Builder {
       return acc;
     };
     if (end - begin < kParallelPass) return body({begin, end}, RangeBounds{});
-    return tbb::parallel_reduce(
-        tbb::blocked_range<uint32_t>(begin, end, 1u << 14), RangeBounds{}, body,
-        [](RangeBounds a, const RangeBounds& b) {
-          a.join(b);
-          return a;
-        });
+    return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), RangeBounds{},
+                                body, [](RangeBounds a, const RangeBounds& b) {
+                                  a.join(b);
+                                  return a;
+                                });
   }
 
  private:
@@ -441,17 +428,9 @@ uint32_t countNodes(uint32_t p, std::map<uint32_t, uint32_t>& memo) {
   auto it = memo.find(p);
   if (it != memo.end()) return it->second;
   uint32_t n = 1;
-#ifdef HAZE_HALVE
-  for (uint32_t half : {(p + 1) / 2, p / 2}) {
-    if (half <= 1) continue;
-    for (uint32_t q : {(half + 1) / 2, half / 2})
-      if (q > 1) n += countNodes(q, memo);
-  }
-#else
   const uint32_t unit = childUnit(p), c = (p + unit - 1) / unit;
   if (unit > 1) n += (c - 1) * countNodes(unit, memo);
   if (p - (c - 1) * unit > 1) n += countNodes(p - (c - 1) * unit, memo);
-#endif
   memo[p] = n;
   return n;
 }
@@ -470,14 +449,35 @@ class BvhBeamQuery final : public BeamQuery {
     packets_ = {};
     indices_ = {};
     root_ = kLeaf;
-    const uint32_t n = uint32_t(centers.size());
-    if (n == 0) return;
+    const uint32_t total = uint32_t(centers.size());
+    if (total == 0) return;
 
+    // Photons with a NaN or infinite centre or a NaN radius can never be hit (and would
+    // break the splits' order): they are left out.
+    auto valid = [&](uint32_t i) { return isFinite(centers[i]) && !std::isnan(radii[i]); };
+    const bool allValid = tbb::parallel_reduce(
+        tbb::blocked_range<uint32_t>(0, total, 1u << 14), true,
+        [&](const tbb::blocked_range<uint32_t>& r, bool ok) {
+          for (uint32_t i = r.begin(); ok && i < r.end(); ++i) ok = valid(i);
+          return ok;
+        },
+        [](bool a, bool b) { return a && b; });
+    uint32_t n = total;
+    if (!allValid) {
+      n = 0;
+      for (uint32_t i = 0; i < total; ++i) n += valid(i);
+      if (n == 0) return;
+    }
     BigArray<Prim> prims(n);
-    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 1u << 14), [&](const auto& r) {
-      for (uint32_t i = r.begin(); i < r.end(); ++i)
-        prims[i] = {{centers[i].x, centers[i].y, centers[i].z, radii[i]}, i};
-    });
+    if (allValid) {
+      tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 1u << 14), [&](const auto& r) {
+        for (uint32_t i = r.begin(); i < r.end(); ++i)
+          prims[i] = {{centers[i].x, centers[i].y, centers[i].z, radii[i]}, i};
+      });
+    } else {
+      for (uint32_t i = 0, j = 0; i < total; ++i)
+        if (valid(i)) prims[j++] = {{centers[i].x, centers[i].y, centers[i].z, radii[i]}, i};
+    }
     const uint32_t packetCount = packetsOf(n);
     std::map<uint32_t, uint32_t> count;
     if (packetCount > 1) {
@@ -544,7 +544,8 @@ struct HitBuffer {
   // Appends the lanes of mask m; the sphere of lane i is at position base + i.
   void add(unsigned m, uint32_t base, F4 t, F4 d2) {
 #if defined(__SSE2__)
-    __m128 a = _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
+    __m128 a =
+        _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
     __m128 b = t.v, c = d2.v, d = _mm_setzero_ps();
     _MM_TRANSPOSE4_PS(a, b, c, d);
     float* h = reinterpret_cast<float*>(hits);
@@ -568,8 +569,8 @@ struct HitBuffer {
 // The traversal: leaves are tested in batches of about kBatch, prefetched kLeafPrefetch
 // ahead; nodes are prefetched kLookahead ahead.
 constexpr int kBatch = 64;
-constexpr int kLeafPrefetch = 8;
-constexpr unsigned kLookahead = 8;
+constexpr int kLeafPrefetch = 16;
+constexpr unsigned kLookahead = 32;
 // The stack's bound. While sp < kStackGuard the ring is refilled to kLookahead, else only
 // when it is empty, which is a depth-first traversal. Each node processed pushes at
 // most four references, so sp < kStackGuard + 4 when it turns depth first; the ring's
@@ -580,8 +581,7 @@ constexpr int kStackSize = 1024;
 constexpr int kStackGuard = kStackSize - (3 * kMaxDepth + 4 * int(kLookahead) + 16);
 static_assert(kStackGuard > 256);
 
-void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax,
-                         std::vector<BeamHit>& out) const {
+void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const {
   out.clear();
   if (packets_.size() == 0 || !(tMin < tMax)) return;
   // The segment, widened by a few ulps for the box tests only.
@@ -642,6 +642,7 @@ void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax,
       }
     }
     const bool more = head != tail;
+    for (int l = 0; l < std::min(nl, kLeafPrefetch); ++l) prefetch(packets + (leaves[l] & ~kLeaf));
     for (int l = 0; l < nl; ++l) {
       if (l + kLeafPrefetch < nl) prefetch(packets + (leaves[l + kLeafPrefetch] & ~kLeaf));
       const uint32_t p = leaves[l] & ~kLeaf;

@@ -73,6 +73,7 @@ class EmbreeBeamQuery final : public BeamQuery {
   }
 
   void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
+    out.clear();
     if (!scene_) return;
     QueryContext c;
     rtcInitIntersectContext(&c.ctx);

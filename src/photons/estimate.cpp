@@ -66,8 +66,16 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
                            BeamKernel kernel, std::vector<BeamHit>& scratch) {
   scratch.clear();
   query.query(ray, 0.0f, tMax, scratch);
+  if (scratch.empty()) return Color(0.0f);
   const PhaseFunction& phase = medium.phase();
   const Vec3 wo = -ray.d;
+  // The common cases without a virtual call per photon: Henyey-Greenstein (isotropic is
+  // g = 0) and the closed-form transmittance of a homogeneous medium.
+  const auto* hg = dynamic_cast<const HenyeyGreenstein*>(&phase);
+  const bool iso = dynamic_cast<const IsotropicPhase*>(&phase) != nullptr;
+  const float g = hg ? hg->g() : 0.0f;
+  const auto* homogeneous = dynamic_cast<const HomogeneousMedium*>(&medium);
+  const Color sigmaT = homogeneous ? homogeneous->sigmaT(ray.o) : Color(0.0f);
   Rng unused;
   Color sum(0.0f);
   for (const BeamHit& h : scratch) {
@@ -78,8 +86,17 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
       float u = 1.0f - h.d2 / r2;
       w *= 3.0f * u * u;
     }
-    Color tr = medium.transmittance(ray, h.t, unused);
-    sum += tr * ph.power * (phase.eval(wo, ph.direction()) * w);
+    float p;
+    if (iso)
+      p = kInv4Pi;
+    else if (hg)
+      p = henyeyGreenstein(-dot(wo, ph.direction()), g);
+    else
+      p = phase.eval(wo, ph.direction());
+    Color tr = homogeneous ? Color(std::exp(-sigmaT.r * h.t), std::exp(-sigmaT.g * h.t),
+                                   std::exp(-sigmaT.b * h.t))
+                           : medium.transmittance(ray, h.t, unused);
+    sum += tr * ph.power * (p * w);
   }
   return sum;
 }
