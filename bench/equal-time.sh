@@ -6,11 +6,13 @@
 # measure the reference's own noise; then renders the photon mapper with the march
 # estimate, with the beam estimate, and volpath, SECONDS each with --time, and prints
 # a table: estimator, photons per pass, passes, seconds, RMSE, relMSE, and relMSE ratio
-# of march to it (> 1: better than march).
+# of march to it (> 1: better than march); and both again with the reference's own noise
+# (half the relMSE between the two references) taken off, since E[relMSE(X, ref)] is
+# relMSE(X, truth) plus the reference's noise.
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP (samples per pixel per
 # photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value"
-# arguments), THREADS.
+# arguments), THREADS, NO_VOLPATH (set: leave volpath out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=$1
@@ -52,17 +54,18 @@ march=$(run march --integrator photonmapper -D spp="${MARCH_SPP:-4}" -P volumeEs
 # shellcheck disable=SC2086
 beam=$(run beam --integrator photonmapper -D spp="${BEAM_SPP:-4}" -P volumeEstimate=beam \
   ${BEAM_PARAMS:-})
-vp=$(run volpath --integrator volpath)
+vp=
+[ -z "${NO_VOLPATH:-}" ] && vp=$(run volpath --integrator volpath)
 marchRel=$(echo "$march" | cut -d' ' -f5)
 echo
 echo "$name, $T s per estimator, ${res}x${res}, reference volpath $ref_spp spp (its own noise adds ~$floor to every relMSE), $threads threads"
 echo "march: ${MARCH_SPP:-4} spp per pass ${MARCH_PARAMS:-}; beam: ${BEAM_SPP:-4} spp per pass ${BEAM_PARAMS:-}"
 echo
-echo "| estimator | volume photons per pass | passes | seconds | RMSE | relMSE | march relMSE / this |"
-echo "|---|---|---|---|---|---|---|"
-for line in "$march" "$beam" "$vp"; do
+echo "| estimator | volume photons per pass | passes | seconds | RMSE | relMSE | march relMSE / this | relMSE - reference noise | ratio, reference noise removed |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for line in "$march" "$beam" ${vp:+"$vp"}; do
   read -r label passes secs rmse rel photons <<< "$line"
   [ "$label" = volpath ] && photons="-"
   awk -v l="$label" -v p="$photons" -v n="$passes" -v s="$secs" -v e="$rmse" -v r="$rel" \
-    -v m="$marchRel" 'BEGIN { printf "| %s | %s | %d | %.1f | %.5f | %.6f | %.2f |\n", l, p, n, s, e, r, m / r }'
+    -v m="$marchRel" -v f="$floor" 'BEGIN { printf "| %s | %s | %d | %.1f | %.5f | %.6f | %.2f | %.6f | %.2f |\n", l, p, n, s, e, r, m / r, r - f, (m - f) / (r - f) }'
 done

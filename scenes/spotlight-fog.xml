@@ -2,9 +2,9 @@
 <!-- Spotlight in fog: a spot light shining down through homogeneous fog onto a diffuse
      floor, with a floating box and a sphere inside its cone, so that the light cone,
      the shafts of shadow the occluders cut out of it, and the lit floor dominate. The
-     camera stands in the fog; the light is just above its view, so that no camera ray
-     passes arbitrarily close to it. The scene of the beam radiance estimate's equal-time
-     comparison (issue 4). -->
+     camera stands in the fog; the light hangs just above its view, in clear air above
+     the fog. The scene of the beam radiance estimate's equal-time comparison
+     (issue 4). -->
 <scene version="0.6.0">
   <default name="spp" value="64"/>
   <default name="res" value="320"/>
@@ -43,7 +43,6 @@
     <rgb name="intensity" value="180, 160, 120"/>
     <float name="cutoffAngle" value="28"/>
     <float name="beamWidth" value="22"/>
-    <ref id="fog"/>
   </emitter>
 
   <bsdf type="diffuse" id="floor">
@@ -87,11 +86,14 @@
     <ref name="exterior" id="fog"/>
   </shape>
 
-  <!-- The fog fills an index-matched box around everything. -->
+  <!-- The fog fills an index-matched box around everything but the light, which hangs
+       in clear air above it: no scattering vertex of the reference path tracer comes
+       closer than 0.6 to the point light, which keeps its light sampling of finite
+       variance. -->
   <shape type="cube">
     <transform name="toWorld">
-      <scale x="8" y="6" z="10"/>
-      <translate y="5.99"/>
+      <scale x="8" y="2.505" z="10"/>
+      <translate y="2.495"/>
     </transform>
     <ref name="interior" id="fog"/>
   </shape>

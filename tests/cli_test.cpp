@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "io/image_io.h"
+#include "test_files.h"
 
 namespace fs = std::filesystem;
 
@@ -27,20 +28,10 @@ struct Result {
 };
 
 fs::path tempDir() {
-  static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("haze_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static fs::path dir = haze::test::processTempDir("cli_test");
   return dir;
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using haze::test::slurp;
 
 Result run(const std::string& args) {
   fs::path errFile = tempDir() / "stderr.txt", outFile = tempDir() / "stdout.txt";

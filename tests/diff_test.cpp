@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "io/image_compare.h"
 #include "io/image_io.h"
+#include "test_files.h"
 
 namespace fs = std::filesystem;
 using haze::Color;
@@ -33,20 +34,10 @@ Image makeImage(int w, int h, std::vector<Color> px) {
 }
 
 fs::path tempDir() {
-  static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("haze_diff_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static fs::path dir = haze::test::processTempDir("diff_test");
   return dir;
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using haze::test::slurp;
 
 struct Result {
   int status = -1;

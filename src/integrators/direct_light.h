@@ -20,4 +20,13 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
                                const Medium* medium, const SurfaceHit* hit, const Frame* frame,
                                Rng& rng);
 
+// Russian roulette on a path throughput: survives with probability min(max beta, 0.95)
+// and then divides beta by it, so the expectation is unchanged.
+inline bool survivesRoulette(Color& beta, Rng& rng) {
+  float q = std::min(beta.maxValue(), 0.95f);
+  if (rng.next1D() >= q) return false;
+  beta = beta / q;
+  return true;
+}
+
 }  // namespace haze

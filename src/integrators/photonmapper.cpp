@@ -188,10 +188,12 @@ Color PhotonMapperIntegrator::volumeEstimate(const Medium& medium, const Vec3& x
 }
 
 Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tMax,
-                                    const Medium& medium, Rng& rng) const {
+                                    const Medium& medium, Rng& rng, bool photons) const {
   // Riemann sum of the volume rendering equation's in-scattering integral with a
   // jittered start (the seed's ray-marching estimate): unbiased for the integral of
   // Tr(x, x_t) [sigma_s L_i](x_t) over [0, tMax) given the estimates at the points.
+  // [sigma_s L_i] is the volume photons' estimate (if `photons`) plus, with
+  // volumeDirect="sampled", single scattering by one light sample.
   Color sum(0.0f);
   const float dt = step_;
   const bool infinite = !(tMax < kInfinity);
@@ -200,29 +202,12 @@ Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tM
     Color tr = medium.transmittance(ray, t, rng);
     if (infinite && tr.maxValue() < 1e-4f) break;  // the rest is negligible
     Vec3 x = ray.at(t);
-    Color est = volumeEstimate(medium, x, wo);
+    Color est = photons ? volumeEstimate(medium, x, wo) : Color(0.0f);
     if (sampledDirect_) {
       DirectSample ds = sampleDirectLight(scene, x, wo, &medium, nullptr, nullptr, rng);
       est += medium.sigmaS(x) * ds.value;
     }
     sum += tr * est;
-  }
-  return sum * dt;
-}
-
-Color PhotonMapperIntegrator::sampledSingleScattering(const Scene& scene, const Ray& ray,
-                                                      float tMax, const Medium& medium,
-                                                      Rng& rng) const {
-  Color sum(0.0f);
-  const float dt = step_;
-  const bool infinite = !(tMax < kInfinity);
-  const Vec3 wo = -ray.d;
-  for (float t = rng.next1D() * dt; t < tMax; t += dt) {
-    Color tr = medium.transmittance(ray, t, rng);
-    if (infinite && tr.maxValue() < 1e-4f) break;
-    Vec3 x = ray.at(t);
-    DirectSample ds = sampleDirectLight(scene, x, wo, &medium, nullptr, nullptr, rng);
-    sum += tr * medium.sigmaS(x) * ds.value;
   }
   return sum * dt;
 }
@@ -249,9 +234,9 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
     if (medium) {
       if (beam_) {
         L += beta * beamEstimate(ray, tMax, *medium);
-        if (sampledDirect_) L += beta * sampledSingleScattering(scene, ray, tMax, *medium, rng);
+        if (sampledDirect_) L += beta * march(scene, ray, tMax, *medium, rng, false);
       } else {
-        L += beta * march(scene, ray, tMax, *medium, rng);
+        L += beta * march(scene, ray, tMax, *medium, rng, true);
       }
       beta *= medium->transmittance(ray, tMax, rng);
       if (beta.isBlack()) break;
@@ -298,11 +283,7 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
     ++depth;
     medium = Scene::mediumAfter(hit, wi, medium);
     ray = spawnRay(hit, wi);
-    if (depth >= rrDepth_) {
-      float q = std::min(beta.maxValue(), 0.95f);
-      if (rng.next1D() >= q) break;
-      beta = beta / q;
-    }
+    if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;
   }
   return L;
 }

@@ -36,10 +36,10 @@ class PhotonMapperIntegrator final : public Integrator {
   float progressiveScale() const { return shrink_; }
 
  private:
-  Color march(const Scene& scene, const Ray& ray, float tMax, const Medium& medium, Rng& rng) const;
-  // Sampled single scattering (volumeDirect="sampled") at jittered steps along the ray.
-  Color sampledSingleScattering(const Scene& scene, const Ray& ray, float tMax,
-                                const Medium& medium, Rng& rng) const;
+  // The ray-marched in-scattering over [0, tMax): the photon estimate if `photons`, and
+  // sampled single scattering with volumeDirect="sampled".
+  Color march(const Scene& scene, const Ray& ray, float tMax, const Medium& medium, Rng& rng,
+              bool photons) const;
   void prepareBeams();
   Color directSurface(const Scene& scene, const SurfaceHit& hit, const Frame& frame, const Vec3& wo,
                       const Medium* medium, Rng& rng) const;

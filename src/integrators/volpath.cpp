@@ -110,11 +110,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       medium = Scene::mediumAfter(hit, wi, medium);
       ray = spawnRay(hit, wi);
     }
-    if (depth >= rrDepth_) {
-      float q = std::min(beta.maxValue(), 0.95f);
-      if (rng.next1D() >= q) break;
-      beta = beta / q;
-    }
+    if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;
   }
   return L;
 }
