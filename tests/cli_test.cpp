@@ -22,10 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string err, out;
-};
+using Result = haze::test::RunResult;
 
 fs::path tempDir() {
   static fs::path dir = haze::test::processTempDir("cli_test");
@@ -33,17 +30,7 @@ fs::path tempDir() {
 }
 using haze::test::slurp;
 
-Result run(const std::string& args) {
-  fs::path errFile = tempDir() / "stderr.txt", outFile = tempDir() / "stdout.txt";
-  std::string cmd =
-      std::string(HAZE_BINARY) + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
-  int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.err = slurp(errFile);
-  r.out = slurp(outFile);
-  return r;
-}
+Result run(const std::string& args) { return haze::test::runHazeBinary(args, tempDir()); }
 
 fs::path writeScene(const std::string& name, const std::string& body) {
   fs::path p = tempDir() / name;

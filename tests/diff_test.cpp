@@ -39,22 +39,9 @@ fs::path tempDir() {
 }
 using haze::test::slurp;
 
-struct Result {
-  int status = -1;
-  std::string err, out;
-};
+using Result = haze::test::RunResult;
 
-Result runHaze(const std::string& args) {
-  fs::path errFile = tempDir() / "stderr.txt", outFile = tempDir() / "stdout.txt";
-  std::string cmd =
-      std::string(HAZE_BINARY) + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
-  int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.err = slurp(errFile);
-  r.out = slurp(outFile);
-  return r;
-}
+Result runHaze(const std::string& args) { return haze::test::runHazeBinary(args, tempDir()); }
 
 size_t lineCount(const std::string& s) {
   size_t n = 0;

@@ -1,7 +1,9 @@
-// Temporary files for the tests that run the haze binary.
+// Temporary files and process runs for the tests that run the haze binary.
 #pragma once
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,6 +24,24 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
+}
+
+struct RunResult {
+  int status = -1;
+  std::string err, out;
+};
+
+// Runs the haze binary with args, capturing stdout and stderr in files under dir.
+inline RunResult runHazeBinary(const std::string& args, const std::filesystem::path& dir) {
+  std::filesystem::path errFile = dir / "stderr.txt", outFile = dir / "stdout.txt";
+  std::string cmd =
+      std::string(HAZE_BINARY) + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
+  int rc = std::system(cmd.c_str());
+  RunResult r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.err = slurp(errFile);
+  r.out = slurp(outFile);
+  return r;
 }
 
 }  // namespace haze::test
