@@ -45,6 +45,7 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
   b.query->build({Vec3(0.0f)}, b.radii);
   HomogeneousMedium clear(Color(0.0f), Color(0.0f));
   std::vector<BeamHit> scratch;
+  Rng rng(1);
   const int n = 400;
   const double h = 2.0 * r / n;
   double sum = 0;
@@ -52,7 +53,7 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
     for (int j = 0; j < n; ++j) {
       Vec3 o(float(-r + (i + 0.5) * h), float(-r + (j + 0.5) * h), -1.0f);
       Color L = beamRadianceEstimate(b.map, b.radii, *b.query, {o, Vec3(0, 0, 1)}, 2.0f, clear,
-                                     GetParam(), scratch);
+                                     GetParam(), scratch, rng);
       sum += L.g * h * h;
     }
   EXPECT_NEAR(sum * 4.0 * M_PI, 1.0, 3e-3);
@@ -90,7 +91,7 @@ TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
     Vec3 o(0.25f + 0.5f * rng.next1D(), 0.25f + 0.5f * rng.next1D(), 0.25f);
     Vec3 d = normalize(Vec3(0.2f * (rng.next1D() - 0.5f), 0.2f * (rng.next1D() - 0.5f), 1.0f));
     double beam = beamRadianceEstimate(b.map, b.radii, *b.query, {o, d}, len, clear,
-                                       BeamKernel::Constant, scratch)
+                                       BeamKernel::Constant, scratch, rng)
                       .g;
     const float dt = 0.02f;
     double march = 0;

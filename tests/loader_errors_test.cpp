@@ -38,7 +38,9 @@ TEST_F(LoaderTest, UnknownAndUnsupportedPluginTypes) {
   expectBodyError("<sensor type=\"thinlens\"/>", "thinlens", {"unsupported sensor type"});
   expectBodyError("<emitter type=\"envmap\"/>", "envmap", {"unsupported emitter type"});
   expectBodyError("<medium type=\"heterogeneous\"/>", "hetero",
-                  {"heterogeneous media are not supported yet"});
+                  {"needs a volume named \"density\""});
+  expectBodyError("<medium type=\"heterogeneous\">\n<volume type=\"hgridvolume\"/></medium>",
+                  "hgrid", {"unsupported volume type"});
   expectBodyError("<medium type=\"homogeneous\">\n<phase type=\"rayleigh\"/></medium>", "rayleigh",
                   {"unsupported phase type"});
   expectBodyError("<bsdf type=\"diffuse\">\n<texture type=\"bitmap\" name=\"reflectance\"/></bsdf>",

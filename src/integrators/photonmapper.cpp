@@ -120,7 +120,7 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
 
   float mfp = kInfinity;  // the smallest mean free path among the media
   for (const auto& m : scene.media) {
-    float st = m->sigmaT(Vec3(0.0f)).maxValue();
+    float st = m->maxSigmaT();
     if (st > 0) mfp = std::min(mfp, 1.0f / st);
   }
   // The scene's bounding radius; a scene of media alone (no shapes) takes ten mean free
@@ -173,11 +173,13 @@ void PhotonMapperIntegrator::prepareBeams() {
   beamBuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Color PhotonMapperIntegrator::beamEstimate(const Ray& ray, float tMax, const Medium& medium) const {
+Color PhotonMapperIntegrator::beamEstimate(const Ray& ray, float tMax, const Medium& medium,
+                                           Rng& rng) const {
   if (!beams_) return Color(0.0f);
   thread_local std::vector<BeamHit> scratch;
   return beamRadianceEstimate(photons_.maps[kVolumeMap], radii_, *beams_, ray, tMax, medium,
-                              biweight_ ? BeamKernel::Biweight : BeamKernel::Constant, scratch);
+                              biweight_ ? BeamKernel::Biweight : BeamKernel::Constant, scratch,
+                              rng);
 }
 
 Color PhotonMapperIntegrator::volumeEstimate(const Medium& medium, const Vec3& x,
@@ -233,7 +235,7 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
     float tMax = found ? hit.t : kInfinity;
     if (medium) {
       if (beam_) {
-        L += beta * beamEstimate(ray, tMax, *medium);
+        L += beta * beamEstimate(ray, tMax, *medium, rng);
         if (sampledDirect_) L += beta * march(scene, ray, tMax, *medium, rng, false);
       } else {
         L += beta * march(scene, ray, tMax, *medium, rng, true);

@@ -29,7 +29,7 @@ class PhotonMapperIntegrator final : public Integrator {
   // sigma_s L_i(x, wo) from this pass's volume photons (volumeRadianceEstimate).
   Color volumeEstimate(const Medium& medium, const Vec3& x, const Vec3& wo) const;
   // The beam radiance estimate along ray over [0, tMax) in medium (Jarosz et al. 2008).
-  Color beamEstimate(const Ray& ray, float tMax, const Medium& medium) const;
+  Color beamEstimate(const Ray& ray, float tMax, const Medium& medium, Rng& rng) const;
   // This pass's photon radii (beam estimate).
   const std::vector<float>& beamRadii() const { return radii_; }
   // The factor progressive passes scale the kernel radii by: i^((alpha - 1) / d).

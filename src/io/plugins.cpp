@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/log.h"
+#include "io/vol_io.h"
 #include "scene/ior.h"
 
 namespace haze::loader {
@@ -32,7 +33,8 @@ const std::vector<TypeTable>& typeTables() {
       {"shape",
        {"obj", "ply", "rectangle", "cube", "disk", "sphere"},
        {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"}},
-      {"medium", {"homogeneous"}, {"heterogeneous"}},
+      {"medium", {"homogeneous", "heterogeneous"}, {}},
+      {"volume", {"constvolume", "gridvolume"}, {"hgridvolume", "volcache"}},
       {"phase",
        {"isotropic", "hg"},
        {"rayleigh", "kkay", "microflake", "mixturephase", "sssmicroflake"}},
@@ -115,9 +117,9 @@ const std::vector<ConductorData>& conductors() {
 }  // namespace
 
 const std::vector<std::string>& pluginElements() {
-  static const std::vector<std::string> names = {"bsdf",    "shape",      "medium", "phase",
-                                                 "emitter", "sensor",     "film",   "rfilter",
-                                                 "sampler", "integrator", "texture"};
+  static const std::vector<std::string> names = {"bsdf",    "shape",      "medium",  "phase",
+                                                 "emitter", "sensor",     "film",    "rfilter",
+                                                 "sampler", "integrator", "texture", "volume"};
   return names;
 }
 
@@ -125,8 +127,6 @@ void checkPluginType(const std::string& element, const std::string& type, const 
   const TypeTable* t = tableFor(element);
   if (!t) return;  // integrator: any type, checked by the integrator layer
   if (contains(t->supported, type)) return;
-  if (element == "medium" && type == "heterogeneous")
-    throwInput(loc, "heterogeneous media are not supported yet");
   if (contains(t->unsupported, type))
     throwInput(loc, "unsupported {} type '{}'; supported: {}", element, type,
                joinNames(t->supported));
@@ -174,6 +174,8 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
     buildMedium(s, *o);
   else if (e == "phase")
     buildPhase(s, *o);
+  else if (e == "volume")
+    buildVolume(s, *o);
   else if (e == "shape")
     buildShape(s, *o);
   else if (e == "emitter")
@@ -276,7 +278,74 @@ void Builder::buildPhase(PluginSpec& s, Object& o) {
   }
 }
 
+void Builder::buildVolume(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  if (s.type == "constvolume") {
+    o.volume = std::make_shared<ConstVolume>(p.getColor("value", Color(1.0f)));
+    return;
+  }
+  std::string name = p.getString("filename");
+  SourceLoc at = p.locOf("filename");
+  auto path = xml::resolvePath(name, at.file);
+  if (!path) throwInput(at, "volume file '{}' not found", name);
+  Transform toWorld = p.getTransform("toWorld", Transform());
+  p.ignore({"sendData"}, "haze keeps every volume in memory");
+  p.ignore({"min", "max"}, "haze takes the grid's box from the file");
+  o.volume = std::make_shared<GridVolume>(readVol(*path, at), toWorld, name);
+}
+
+void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  std::shared_ptr<const Volume> density, albedo;
+  for (Child* c : takeChildren(s, "volume")) {
+    if (c->name == "density" && !density)
+      density = c->obj->volume;
+    else if (c->name == "albedo" && !albedo)
+      albedo = c->obj->volume;
+    else
+      throwInput(c->loc,
+                 "<medium type=\"heterogeneous\"> takes one volume named \"density\" and one "
+                 "named \"albedo\" (this one is named \"{}\")",
+                 c->name);
+  }
+  if (!density)
+    throwInput(s.loc, "<medium type=\"heterogeneous\"> needs a volume named \"density\"");
+  if (!albedo) albedo = std::make_shared<ConstVolume>(Color(1.0f));
+  // Densities must be >= 0 and albedos in [0, 1]: checked on the grid data.
+  auto check = [&](const Volume& v, const char* what, float hi) {
+    if (const auto* g = dynamic_cast<const GridVolume*>(&v)) {
+      for (float x : g->data().values)
+        if (x < 0 || x > hi)
+          throwInput(s.loc,
+                     "<medium type=\"heterogeneous\">: the {} volume ({}) has a value {} "
+                     "outside [0, {}]",
+                     what, g->describe(), x, hi);
+    } else {
+      Color c = v.lookupColor(Vec3(0.0f));
+      if (c.minValue() < 0 || c.maxValue() > hi || !c.isFinite())
+        throwInput(s.loc,
+                   "<medium type=\"heterogeneous\">: the {} volume is ({}, {}, {}), outside "
+                   "[0, {}]",
+                   what, c.r, c.g, c.b, hi);
+    }
+  };
+  check(*density, "density", kInfinity);
+  check(*albedo, "albedo", 1.0f);
+  float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
+  p.getEnum("method", "woodcock", {"woodcock", "simpson"});
+  p.ignore({"stepSize"}, "haze samples heterogeneous media by delta and ratio tracking");
+  auto m = std::make_shared<HeterogeneousMedium>(density, albedo, scale);
+  if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
+  m->id = s.id;
+  o.medium = m;
+  scene_.media.push_back(m);
+}
+
 void Builder::buildMedium(PluginSpec& s, Object& o) {
+  if (s.type == "heterogeneous") {
+    buildHeterogeneous(s, o);
+    return;
+  }
   const Properties& p = s.params.props;
   if (p.has("material"))
     p.fail("material",

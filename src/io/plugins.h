@@ -21,6 +21,7 @@ struct Object {
   bool nullBsdf = false;
   std::shared_ptr<Medium> medium;
   std::shared_ptr<const PhaseFunction> phase;
+  std::shared_ptr<const Volume> volume;  // volume
   std::shared_ptr<Light> light;          // emitter, except area emitters
   bool areaEmitter = false;              // emitter type="area": waits for its shape
   Color radiance;                        // area emitter
@@ -78,6 +79,8 @@ class Builder {
  private:
   void buildBsdf(PluginSpec& s, Object& o);
   void buildMedium(PluginSpec& s, Object& o);
+  void buildHeterogeneous(PluginSpec& s, Object& o);
+  void buildVolume(PluginSpec& s, Object& o);
   void buildPhase(PluginSpec& s, Object& o);
   void buildShape(PluginSpec& s, Object& o);
   void buildEmitter(PluginSpec& s, Object& o);

@@ -63,7 +63,7 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
 
 Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
                            const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<BeamHit>& scratch) {
+                           BeamKernel kernel, std::vector<BeamHit>& scratch, Rng& rng) {
   scratch.clear();
   query.query(ray, 0.0f, tMax, scratch);
   if (scratch.empty()) return Color(0.0f);
@@ -76,7 +76,6 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
   const float g = hg ? hg->g() : 0.0f;
   const auto* homogeneous = dynamic_cast<const HomogeneousMedium*>(&medium);
   const Color sigmaT = homogeneous ? homogeneous->sigmaT(ray.o) : Color(0.0f);
-  Rng unused;
   Color sum(0.0f);
   for (const BeamHit& h : scratch) {
     const Photon& ph = map[h.index];
@@ -95,7 +94,7 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
       p = phase.eval(wo, ph.direction());
     Color tr = homogeneous ? Color(std::exp(-sigmaT.r * h.t), std::exp(-sigmaT.g * h.t),
                                    std::exp(-sigmaT.b * h.t))
-                           : medium.transmittance(ray, h.t, unused);
+                           : medium.transmittance(ray, h.t, rng);
     sum += tr * ph.power * (p * w);
   }
   return sum;

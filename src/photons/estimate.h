@@ -40,9 +40,11 @@ enum class BeamKernel { Constant, Biweight };
 //   L_m ~= sum_p Tr(x, x(t_p)) p(w, w_p) Phi_p K2(d_p, r_p)
 // over the photons whose disc the segment crosses; query was built from the map's
 // photons in order with the given radii. Kernels normalised over the disc: constant
-// 1 / (pi r^2), biweight 3 / (pi r^2) (1 - d^2 / r^2)^2.
+// 1 / (pi r^2), biweight 3 / (pi r^2) (1 - d^2 / r^2)^2. Tr is the closed form in a
+// homogeneous medium, else the medium's (unbiased, stochastic) estimate per photon,
+// drawing on rng.
 Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
                            const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<BeamHit>& scratch);
+                           BeamKernel kernel, std::vector<BeamHit>& scratch, Rng& rng);
 
 }  // namespace haze

@@ -7,6 +7,7 @@
 #include "core/rng.h"
 #include "core/vec.h"
 #include "scene/phase.h"
+#include "scene/volume.h"
 
 namespace haze {
 
@@ -28,6 +29,8 @@ class Medium {
   virtual Color transmittance(const Ray& ray, float tMax, Rng& rng) const = 0;
   virtual Color sigmaS(const Vec3& p) const = 0;
   virtual Color sigmaT(const Vec3& p) const = 0;
+  // An upper bound of sigma_t over the medium, every channel.
+  virtual float maxSigmaT() const = 0;
   virtual std::string describe() const = 0;
   const PhaseFunction& phase() const { return *phase_; }
   void setPhase(std::shared_ptr<const PhaseFunction> p) { phase_ = std::move(p); }
@@ -44,11 +47,36 @@ class HomogeneousMedium final : public Medium {
   Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
   Color sigmaS(const Vec3&) const override { return sigmaS_; }
   Color sigmaT(const Vec3&) const override { return sigmaT_; }
+  float maxSigmaT() const override { return sigmaT_.maxValue(); }
   Color transmittance(float distance) const;
   std::string describe() const override;
 
  private:
   Color sigmaA_, sigmaS_, sigmaT_;
+};
+
+// Mitsuba 0.6's heterogeneous medium: sigma_t(x) = scale density(x) (grey),
+// sigma_s(x) = sigma_t(x) albedo(x). Free flights by delta tracking (Woodcock et al.
+// 1965) and transmittance by ratio tracking (Cramer 1978; Novak et al. 2014), both
+// against the majorant scale * max density over the density's bounds, outside which the
+// medium is empty: unbiased.
+class HeterogeneousMedium final : public Medium {
+ public:
+  HeterogeneousMedium(std::shared_ptr<const Volume> density, std::shared_ptr<const Volume> albedo,
+                      float scale);
+  MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const override;
+  Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
+  Color sigmaS(const Vec3& p) const override;
+  Color sigmaT(const Vec3& p) const override;
+  float maxSigmaT() const override { return majorant_; }
+  std::string describe() const override;
+
+ private:
+  // The part [t0, t1) of [0, tMax) inside the density's bounds; false if none.
+  bool clip(const Ray& ray, float tMax, float& t0, float& t1) const;
+  std::shared_ptr<const Volume> density_, albedo_;
+  float scale_, majorant_;
+  Bounds3 bounds_;
 };
 
 }  // namespace haze

@@ -1,0 +1,68 @@
+// Volumes: spatially varying data for heterogeneous media (Mitsuba 0.6's constvolume and
+// gridvolume), looked up in world space.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/color.h"
+#include "core/transform.h"
+#include "core/vec.h"
+
+namespace haze {
+
+class Volume {
+ public:
+  virtual ~Volume() = default;
+  virtual float lookupFloat(const Vec3& p) const = 0;  // the first channel
+  virtual Color lookupColor(const Vec3& p) const = 0;  // a 1-channel volume is grey
+  virtual float maxFloat() const = 0;                  // an upper bound of lookupFloat
+  // World-space box outside which the volume is zero (constvolume: everywhere).
+  virtual Bounds3 bounds() const = 0;
+  virtual std::string describe() const = 0;
+};
+
+class ConstVolume final : public Volume {
+ public:
+  explicit ConstVolume(const Color& v) : v_(v) {}
+  float lookupFloat(const Vec3&) const override { return v_.r; }
+  Color lookupColor(const Vec3&) const override { return v_; }
+  float maxFloat() const override { return v_.r; }
+  Bounds3 bounds() const override;
+  std::string describe() const override;
+
+ private:
+  Color v_;
+};
+
+// Grid data as in Mitsuba's .vol files: values x fastest, then y, then z, `channels`
+// per point (1 or 3), sampled at the vertices of a regular grid over `box` (local
+// space); toWorld maps local space to the world. Trilinear interpolation; zero
+// outside the box.
+struct GridData {
+  int nx = 0, ny = 0, nz = 0, channels = 1;
+  Bounds3 box;
+  std::vector<float> values;
+};
+
+class GridVolume final : public Volume {
+ public:
+  GridVolume(GridData data, const Transform& toWorld, std::string source);
+  float lookupFloat(const Vec3& p) const override;
+  Color lookupColor(const Vec3& p) const override;
+  float maxFloat() const override { return max_; }
+  Bounds3 bounds() const override { return worldBounds_; }
+  std::string describe() const override;
+  const GridData& data() const { return d_; }
+
+ private:
+  // Grid coordinates of p, and whether it lies inside the grid.
+  bool gridCoords(const Vec3& p, float& x, float& y, float& z) const;
+  GridData d_;
+  Transform worldToLocal_;
+  Bounds3 worldBounds_;
+  float max_ = 0;
+  std::string source_;
+};
+
+}  // namespace haze

@@ -1,0 +1,230 @@
+// Heterogeneous media (issue 5, first part): .vol files, grid lookups, delta tracking
+// and ratio tracking against closed forms, a constant grid against the homogeneous
+// medium, bad volume files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "integrators/render.h"
+#include "integrators/volpath.h"
+#include "io/scene_loader.h"
+#include "io/vol_io.h"
+#include "loader_fixture.h"
+#include "render_util.h"
+#include "scene/medium.h"
+
+namespace haze {
+namespace {
+
+GridData grid(int nx, int ny, int nz, int channels, const Bounds3& box,
+              const std::function<float(int, int, int, int)>& f) {
+  GridData d;
+  d.nx = nx, d.ny = ny, d.nz = nz, d.channels = channels;
+  d.box = box;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        for (int c = 0; c < channels; ++c) d.values.push_back(f(x, y, z, c));
+  return d;
+}
+
+Bounds3 box(const Vec3& lo, const Vec3& hi) {
+  Bounds3 b;
+  b.expand(lo);
+  b.expand(hi);
+  return b;
+}
+
+class VolumeTest : public test::LoaderTest {};
+
+TEST_F(VolumeTest, VolFileRoundTrip) {
+  GridData d = grid(5, 4, 3, 3, box(Vec3(-1, 0, 2), Vec3(1, 3, 4)), [](int x, int y, int z, int c) {
+    return float(x + 10 * y + 100 * z) + 0.25f * c;
+  });
+  std::string path = (dir_ / "g.vol").string();
+  writeVol(path, d);
+  GridData r = readVol(path, {"scene.xml", 7});
+  EXPECT_EQ(r.nx, 5);
+  EXPECT_EQ(r.ny, 4);
+  EXPECT_EQ(r.nz, 3);
+  EXPECT_EQ(r.channels, 3);
+  EXPECT_EQ(r.box.lo, d.box.lo);
+  EXPECT_EQ(r.box.hi, d.box.hi);
+  ASSERT_EQ(r.values.size(), d.values.size());
+  EXPECT_EQ(std::memcmp(r.values.data(), d.values.data(), 4 * d.values.size()), 0);
+}
+
+TEST_F(VolumeTest, TrilinearLookupInWorldSpace) {
+  // Values linear in x, y, z are reproduced exactly by trilinear interpolation; the grid
+  // is placed by toWorld; outside its box the volume is zero.
+  GridData d = grid(4, 3, 5, 1, box(Vec3(0.0f), Vec3(1.0f)), [](int x, int y, int z, int) {
+    return 1.0f + float(x) / 3 + 2.0f * float(y) / 2 + 3.0f * float(z) / 4;
+  });
+  GridVolume v(d, Transform::translate(Vec3(10, 0, 0)), "ramp");
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    Vec3 q(rng.next1D(), rng.next1D(), rng.next1D());
+    float expected = 1.0f + q.x + 2.0f * q.y + 3.0f * q.z;
+    EXPECT_NEAR(v.lookupFloat(q + Vec3(10, 0, 0)), expected, 1e-4f);
+  }
+  EXPECT_EQ(v.lookupFloat(Vec3(0.5f)), 0.0f);  // not translated: outside
+  EXPECT_EQ(v.lookupFloat(Vec3(11.5f, 0.5f, 0.5f)), 0.0f);
+  EXPECT_NEAR(v.maxFloat(), 7.0f, 1e-6f);
+}
+
+TEST(HeterogeneousMedium, ConstantGridDeltaTrackingIsExponential) {
+  // A constant grid of density 2 (scale 1.5: sigma_t 3) over [-1, 1]^3, a ray from the
+  // centre: free-flight distances below 1 follow sigma_t exp(-sigma_t t); beyond, the
+  // flight leaves the grid (probability exp(-3)).
+  auto density = std::make_shared<GridVolume>(
+      grid(4, 4, 4, 1, box(Vec3(-1.0f), Vec3(1.0f)), [](int, int, int, int) { return 2.0f; }),
+      Transform(), "const");
+  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(0.8f, 0.6f, 0.4f)), 1.5f);
+  Rng rng(7);
+  const int n = 40000;
+  std::vector<double> ts;
+  int escaped = 0;
+  for (int i = 0; i < n; ++i) {
+    MediumSample s = m.sampleDistance({Vec3(0.0f), Vec3(0, 0, 1)}, kInfinity, rng);
+    if (!s.scattered) {
+      ++escaped;
+      EXPECT_EQ(s.weight, Color(1.0f));
+      continue;
+    }
+    EXPECT_EQ(s.weight, Color(0.8f, 0.6f, 0.4f));  // the albedo
+    ts.push_back(s.t);
+  }
+  std::sort(ts.begin(), ts.end());
+  double dmax = 0, norm = 1 - std::exp(-3.0);
+  for (size_t i = 0; i < ts.size(); ++i) {
+    double f = (1 - std::exp(-3.0 * ts[i])) / norm;
+    dmax = std::max({dmax, f - double(i) / ts.size(), double(i + 1) / ts.size() - f});
+  }
+  EXPECT_LT(dmax, 1.95 / std::sqrt(double(ts.size())));
+  double pEsc = std::exp(-3.0);
+  EXPECT_NEAR(double(escaped) / n, pEsc, 4 * std::sqrt(pEsc * (1 - pEsc) / n));
+}
+
+TEST(HeterogeneousMedium, RatioTrackingThroughARampMatchesBeerLambert) {
+  // Density rising linearly along z over [0, 1]^3 from 0 to 4: along z from z = 0 to d,
+  // the optical depth is 2 d^2 (scale 1); at d = 1 the transmittance is exp(-2).
+  auto density = std::make_shared<GridVolume>(
+      grid(2, 2, 9, 1, box(Vec3(0.0f), Vec3(1.0f)),
+           [](int, int, int z, int) { return 4.0f * float(z) / 8.0f; }),
+      Transform(), "ramp");
+  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 1.0f);
+  for (float d : {0.3f, 0.7f, 1.0f, 2.0f}) {
+    Rng rng(uint64_t(d * 100));
+    const int n = 20000;
+    double sum = 0, sum2 = 0;
+    for (int i = 0; i < n; ++i) {
+      double t = m.transmittance({Vec3(0.5f, 0.5f, 0.0f), Vec3(0, 0, 1)}, d, rng).g;
+      sum += t;
+      sum2 += t * t;
+    }
+    double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+    float dd = std::min(d, 1.0f);
+    double expected = std::exp(-2.0 * dd * dd);
+    EXPECT_NEAR(mean, expected, 4 * se + 1e-6) << "d = " << d;
+  }
+  EXPECT_GE(m.maxSigmaT(), 4.0f);  // the majorant bounds the density
+}
+
+TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {
+  // The Smoky Cornell Box's smoke as a grid of constant density 0.5 and albedo
+  // (0.84, 0.8, 0.74) filling the box, against the homogeneous medium of the same
+  // coefficients: the image means agree within their standard errors.
+  std::string vol = (dir_ / "const.vol").string();
+  writeVol(vol,
+           grid(3, 3, 3, 1, box(Vec3(-1.0f), Vec3(1.0f)), [](int, int, int, int) { return 0.5f; }));
+  auto sceneWith = [&](const std::string& medium) {
+    return std::string(R"(<medium id="smoke" )") + medium + R"(</medium>
+<sensor type="perspective"><float name="fov" value="39.3"/>
+  <transform name="toWorld"><lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <sampler type="independent"><integer name="sampleCount" value="256"/></sampler>
+  <film type="hdrfilm"><integer name="width" value="12"/><integer name="height" value="12"/>
+  <rfilter type="box"/></film></sensor>
+<shape type="rectangle"><transform name="toWorld"><rotate x="1" angle="-90"/><translate y="-1"/></transform>
+  <bsdf type="diffuse"/></shape>
+<shape type="rectangle"><transform name="toWorld"><scale value="0.3"/><rotate x="1" angle="90"/><translate y="0.99"/></transform>
+  <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>
+<shape type="cube"><transform name="toWorld"><scale value="0.998"/></transform><ref name="interior" id="smoke"/></shape>)";
+  };
+  std::string het = scene(sceneWith(R"(type="heterogeneous">
+  <volume type="gridvolume" name="density"><string name="filename" value="const.vol"/></volume>
+  <volume type="constvolume" name="albedo"><rgb name="value" value="0.84, 0.8, 0.74"/></volume>)"),
+                          "het.xml");
+  std::string hom = scene(sceneWith(R"(type="homogeneous">
+  <rgb name="sigmaT" value="0.5"/><rgb name="albedo" value="0.84, 0.8, 0.74"/>)"),
+                          "hom.xml");
+  VolPathIntegrator vp(Properties("integrator", "volpath", {}));
+  test::PixelStats avg[2];
+  int k = 0;
+  for (const std::string& path : {het, hom}) {
+    auto s = loadScene(path, {});
+    avg[k] = test::renderStats(*s, vp, 4096, 11 + uint64_t(k)).average();
+    ++k;
+  }
+  double mean[2][3] = {};
+  for (int c = 0; c < 3; ++c) {
+    mean[0][c] = avg[0].mean[c], mean[1][c] = avg[1].mean[c];
+    EXPECT_NEAR(avg[0].mean[c], avg[1].mean[c], 4 * std::hypot(avg[0].stdErr[c], avg[1].stdErr[c]))
+        << "channel " << c;
+  }
+  std::printf("[ figures  ] constant grid %.5f +- %.5f, homogeneous %.5f +- %.5f (green)\n",
+              mean[0][1], avg[0].stdErr.g, mean[1][1], avg[1].stdErr.g);
+}
+
+TEST_F(VolumeTest, BadVolFilesAreOneLineErrors) {
+  auto volScene = [&](const std::string& file) {
+    return scene(R"(<medium type="heterogeneous" id="m">
+<volume type="gridvolume" name="density">
+  <string name="filename" value=")" +
+                 file + R"("/>
+</volume></medium>)");
+  };
+  GridData good =
+      grid(2, 2, 2, 1, box(Vec3(0.0f), Vec3(1.0f)), [](int, int, int, int) { return 1.0f; });
+  std::string path = (dir_ / "good.vol").string();
+  writeVol(path, good);
+  std::string bytes;
+  {
+    std::ifstream f(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  auto variant = [&](const std::string& name, std::string b) {
+    write(name, b);
+    return name;
+  };
+  std::string magic = bytes, version = bytes, encoding = bytes, nan = bytes;
+  magic[0] = 'X';
+  version[3] = 2;
+  encoding[4] = 2;
+  float q = std::nanf("");
+  std::memcpy(&nan[48 + 4], &q, 4);
+  struct Case {
+    std::string file, needle;
+  } cases[] = {
+      {variant("magic.vol", magic), "does not start with \"VOL\""},
+      {variant("version.vol", version), "version 2"},
+      {variant("encoding.vol", encoding), "encoding 2"},
+      {variant("short.vol", bytes.substr(0, bytes.size() - 4)), "bytes, but its header"},
+      {variant("header.vol", bytes.substr(0, 20)), "shorter than the 48-byte header"},
+      {variant("nan.vol", nan), "is not finite"},
+      {"missing.vol", "not found"},
+  };
+  for (const Case& c : cases) {
+    std::string sc = volScene(c.file);
+    expectError(sc, lineOf("filename"), {c.file, c.needle});
+  }
+  GridData negative = good;
+  negative.values[3] = -0.5f;
+  writeVol((dir_ / "negative.vol").string(), negative);
+  std::string sc = volScene("negative.vol");
+  expectError(sc, lineOf("heterogeneous"), {"density", "-0.5"});
+}
+
+}  // namespace
+}  // namespace haze
