@@ -7,13 +7,16 @@
 #include <cstring>
 #include <fstream>
 
+#include "integrators/photonmapper.h"
 #include "integrators/render.h"
 #include "integrators/volpath.h"
+#include "io/image_compare.h"
 #include "io/scene_loader.h"
 #include "io/vol_io.h"
 #include "loader_fixture.h"
 #include "render_util.h"
 #include "scene/medium.h"
+#include "test_files.h"
 
 namespace haze {
 namespace {
@@ -175,6 +178,61 @@ TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {
   }
   std::printf("[ figures  ] constant grid %.5f +- %.5f, homogeneous %.5f +- %.5f (green)\n",
               mean[0][1], avg[0].stdErr.g, mean[1][1], avg[1].stdErr.g);
+}
+
+TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithBothPhotonEstimates) {
+  // The Smoky Cornell Box with its smoke as a heterogeneous medium of constant density
+  // against the homogeneous original (grey sigma_t 0.5, the same albedo), with the march
+  // and the beam estimate. Without a bias, E[relMSE(het, hom)] is the sum of the two
+  // images' variances, which half the relMSE between two renders of each (different
+  // seeds) estimates; the heterogeneous images are noisier (ratio tracking's
+  // transmittance estimates are 0 or 1 at constant density). Margin 1.5.
+  std::string src = test::slurp(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml");
+  std::string hom = src;
+  auto replace = [](std::string& s, const std::string& a, const std::string& b) {
+    size_t pos = s.find(a);
+    ASSERT_NE(pos, std::string::npos) << a;
+    s.replace(pos, a.size(), b);
+  };
+  replace(hom, R"(<rgb name="sigmaS" value="0.42, 0.40, 0.37"/>)",
+          R"(<rgb name="sigmaT" value="0.5"/>)");
+  replace(hom, R"(<rgb name="sigmaA" value="0.08, 0.10, 0.12"/>)",
+          R"(<rgb name="albedo" value="0.84, 0.8, 0.74"/>)");
+  std::string het = src;
+  replace(het, R"(<medium type="homogeneous" id="smoke">
+    <rgb name="sigmaS" value="0.42, 0.40, 0.37"/>
+    <rgb name="sigmaA" value="0.08, 0.10, 0.12"/>)",
+          R"(<medium type="heterogeneous" id="smoke">
+    <volume type="constvolume" name="density"><float name="value" value="0.5"/></volume>
+    <volume type="constvolume" name="albedo"><rgb name="value" value="0.84, 0.8, 0.74"/></volume>)");
+  std::string homPath = write("hom.xml", hom), hetPath = write("het.xml", het);
+  auto homScene = loadScene(homPath, {{"res", "20"}});
+  auto hetScene = loadScene(hetPath, {{"res", "20"}});
+  for (const char* estimate : {"march", "beam"}) {
+    Properties p("integrator", "photonmapper", {});
+    p.set("volumeEstimate", Properties::Kind::String, std::string(estimate), {});
+    p.set("volumePhotons", Properties::Kind::Integer, 50000LL, {});
+    p.set("globalPhotons", Properties::Kind::Integer, 50000LL, {});
+    auto renderWith = [&](const Scene& s, uint64_t seed) {
+      PhotonMapperIntegrator pm(p);
+      RenderOptions opt;
+      opt.spp = 32;
+      opt.seed = seed;
+      RenderStats st;
+      return render(s, pm, opt, st);
+    };
+    Image a = renderWith(*homScene, 1), b = renderWith(*homScene, 2);
+    Image h = renderWith(*hetScene, 3), h2 = renderWith(*hetScene, 4);
+    double noiseHom = compareImages(a, b, nullptr).relMse;
+    double noiseHet = compareImages(h, h2, nullptr).relMse;
+    double diff = compareImages(h, a, nullptr).relMse;
+    double expected = 0.5 * (noiseHom + noiseHet);
+    std::printf(
+        "[ figures  ] %s: relMSE heterogeneous vs homogeneous %.5f, expected from the "
+        "noise alone %.5f\n",
+        estimate, diff, expected);
+    EXPECT_LT(diff, 1.5 * expected) << estimate;
+  }
 }
 
 TEST_F(VolumeTest, BadVolFilesAreOneLineErrors) {
