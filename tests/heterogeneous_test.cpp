@@ -110,14 +110,17 @@ TEST(HeterogeneousMedium, ConstantGridDeltaTrackingIsExponential) {
   EXPECT_NEAR(double(escaped) / n, pEsc, 4 * std::sqrt(pEsc * (1 - pEsc) / n));
 }
 
-TEST(HeterogeneousMedium, RatioTrackingThroughARampMatchesBeerLambert) {
+class Ramp : public ::testing::TestWithParam<int> {};
+
+TEST_P(Ramp, RatioTrackingThroughARampMatchesBeerLambert) {
   // Density rising linearly along z over [0, 1]^3 from 0 to 4: along z from z = 0 to d,
-  // the optical depth is 2 d^2 (scale 1); at d = 1 the transmittance is exp(-2).
+  // the optical depth is 2 d^2 (scale 1); at d = 1 the transmittance is exp(-2). With
+  // one majorant for the grid and with a majorant grid of 8^3 cells.
   auto density = std::make_shared<GridVolume>(
       grid(2, 2, 9, 1, box(Vec3(0.0f), Vec3(1.0f)),
            [](int, int, int z, int) { return 4.0f * float(z) / 8.0f; }),
       Transform(), "ramp");
-  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 1.0f);
+  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 1.0f, GetParam());
   for (float d : {0.3f, 0.7f, 1.0f, 2.0f}) {
     Rng rng(uint64_t(d * 100));
     const int n = 20000;
@@ -133,6 +136,45 @@ TEST(HeterogeneousMedium, RatioTrackingThroughARampMatchesBeerLambert) {
     EXPECT_NEAR(mean, expected, 4 * se + 1e-6) << "d = " << d;
   }
   EXPECT_GE(m.maxSigmaT(), 4.0f);  // the majorant bounds the density
+  // Delta tracking from z = 0 along z: P(no collision before 1) = exp(-2).
+  Rng rng(77);
+  const int n = 40000;
+  int passed = 0;
+  for (int i = 0; i < n; ++i)
+    passed += !m.sampleDistance({Vec3(0.5f, 0.5f, 0.0f), Vec3(0, 0, 1)}, kInfinity, rng).scattered;
+  double p = std::exp(-2.0);
+  EXPECT_NEAR(double(passed) / n, p, 4 * std::sqrt(p * (1 - p) / n));
+}
+INSTANTIATE_TEST_SUITE_P(MajorantCells, Ramp, ::testing::Values(1, 8));
+
+TEST(HeterogeneousMedium, MajorantGridNeverUnderestimates) {
+  // A random density grid placed by a rotation and a scale: at random points in its
+  // bounds the density never exceeds the majorant of the cell holding the point.
+  Rng rng(91);
+  auto density = std::make_shared<GridVolume>(
+      grid(17, 9, 12, 1, box(Vec3(-1, -0.5f, 0), Vec3(1, 0.5f, 2)),
+           [&](int, int, int, int) { return rng.next1D() < 0.3f ? 0.0f : 5.0f * rng.next1D(); }),
+      Transform::rotate(Vec3(1, 1, 0), 30.0f) * Transform::scale(Vec3(1.5f, 1, 0.7f)), "random");
+  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 2.0f, 6);
+  Bounds3 b = density->bounds();
+  int below = 0, inside = 0;
+  double sumRatio = 0, sumGlobal = 0;
+  for (int i = 0; i < 200000; ++i) {
+    Vec3 p = b.lo + (b.hi - b.lo) * Vec3(rng.next1D(), rng.next1D(), rng.next1D());
+    float st = m.sigmaT(p).g, maj = m.majorantAt(p);
+    below += st > maj * (1 + 1e-5f) + 1e-6f;
+    if (st > 0) {
+      ++inside;
+      sumRatio += st / maj;
+      sumGlobal += st / m.maxSigmaT();
+    }
+  }
+  EXPECT_EQ(below, 0);
+  EXPECT_GT(inside, 1000);
+  std::printf(
+      "[ figures  ] majorant grid 6^3: mean sigma_t / majorant inside %.3f (global "
+      "majorant: %.3f)\n",
+      sumRatio / inside, sumGlobal / inside);
 }
 
 TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {

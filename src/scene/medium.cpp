@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace haze {
@@ -58,10 +59,35 @@ std::string HomogeneousMedium::describe() const {
 }
 
 HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const Volume> density,
-                                         std::shared_ptr<const Volume> albedo, float scale)
+                                         std::shared_ptr<const Volume> albedo, float scale,
+                                         int majorantCells)
     : density_(std::move(density)), albedo_(std::move(albedo)), scale_(scale) {
   majorant_ = scale_ * density_->maxFloat();
   bounds_ = density_->bounds();
+  bool bounded = true;
+  for (int a = 0; a < 3; ++a)
+    bounded = bounded && bounds_.lo[a] > -kInfinity && bounds_.hi[a] < kInfinity &&
+              bounds_.hi[a] > bounds_.lo[a];
+  if (!bounded) return;
+  const auto* g = dynamic_cast<const GridVolume*>(density_.get());
+  const int n[3] = {g ? g->data().nx : 1, g ? g->data().ny : 1, g ? g->data().nz : 1};
+  for (int a = 0; a < 3; ++a)
+    res_[a] = majorantCells > 0 ? majorantCells : std::clamp(n[a] / 4, 1, 64);
+  cellMajorant_ = density_->cellMaxima(bounds_, res_[0], res_[1], res_[2]);
+  for (float& m : cellMajorant_) m *= scale_;
+  for (int a = 0; a < 3; ++a) cellSize_[a] = (bounds_.hi[a] - bounds_.lo[a]) / float(res_[a]);
+  grid_ = true;
+}
+
+float HeterogeneousMedium::majorantAt(const Vec3& p) const {
+  if (!grid_) return majorant_;
+  int c[3];
+  for (int a = 0; a < 3; ++a) {
+    if (p[a] < bounds_.lo[a] || p[a] > bounds_.hi[a]) return 0.0f;
+    c[a] = std::clamp(int((p[a] - bounds_.lo[a]) / cellSize_[a]), 0, res_[a] - 1);
+  }
+  return cellMajorant_[(size_t(c[2]) * size_t(res_[1]) + size_t(c[1])) * size_t(res_[0]) +
+                       size_t(c[0])];
 }
 
 bool HeterogeneousMedium::clip(const Ray& ray, float tMax, float& t0, float& t1) const {
@@ -83,42 +109,95 @@ bool HeterogeneousMedium::clip(const Ray& ray, float tMax, float& t0, float& t1)
   return t0 < t1;
 }
 
+template <class F>
+void HeterogeneousMedium::traverse(const Ray& ray, float t0, float t1, F&& f) const {
+  if (!grid_) {
+    f(t0, t1, majorant_);
+    return;
+  }
+  // 3D digital differential analyser over the majorant cells (Amanatides & Woo 1987).
+  Vec3 p = ray.at(0.5f * (t0 + std::min(t1, t0 + 1e-3f * cellSize_.x)));
+  int c[3], stepDir[3];
+  float tNext[3], tDelta[3];
+  for (int a = 0; a < 3; ++a) {
+    c[a] = std::clamp(int((p[a] - bounds_.lo[a]) / cellSize_[a]), 0, res_[a] - 1);
+    float d = ray.d[a];
+    if (d > 0) {
+      stepDir[a] = 1;
+      tNext[a] = (bounds_.lo[a] + float(c[a] + 1) * cellSize_[a] - ray.o[a]) / d;
+      tDelta[a] = cellSize_[a] / d;
+    } else if (d < 0) {
+      stepDir[a] = -1;
+      tNext[a] = (bounds_.lo[a] + float(c[a]) * cellSize_[a] - ray.o[a]) / d;
+      tDelta[a] = -cellSize_[a] / d;
+    } else {
+      stepDir[a] = 0;
+      tNext[a] = kInfinity;
+      tDelta[a] = kInfinity;
+    }
+  }
+  float t = t0;
+  for (int guard = 0; guard < 3 * (res_[0] + res_[1] + res_[2]) + 3; ++guard) {
+    int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+    float tb = std::min(std::max(tNext[axis], t), t1);
+    float m = cellMajorant_[(size_t(c[2]) * size_t(res_[1]) + size_t(c[1])) * size_t(res_[0]) +
+                            size_t(c[0])];
+    if (tb > t && !f(t, tb, m)) return;
+    if (tb >= t1) return;
+    t = tb;
+    c[axis] += stepDir[axis];
+    if (c[axis] < 0 || c[axis] >= res_[axis]) return;
+    tNext[axis] += tDelta[axis];
+  }
+}
+
 MediumSample HeterogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
   MediumSample ms;
   ms.t = tMax;
   float t0, t1;
   if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return ms;
-  // Delta tracking: tentative collisions at rate sigma_bar; a real one with probability
-  // sigma_t(x) / sigma_bar. The collision weight is then sigma_s / sigma_t (the albedo),
+  // Delta tracking: tentative collisions at each cell's majorant rate (restarting at the
+  // cell's exit is exact: the exponential is memoryless); a real one with probability
+  // sigma_t(x) / majorant. The collision weight is then sigma_s / sigma_t (the albedo),
   // and passing the segment has weight 1 (grey sigma_t).
-  const float inv = 1.0f / majorant_;
-  float t = t0;
-  for (int i = 0; i < (1 << 24); ++i) {
-    t -= std::log1p(-rng.next1D()) * inv;
-    if (t >= t1) return ms;
-    Vec3 x = ray.at(t);
-    float st = scale_ * density_->lookupFloat(x);
-    if (rng.next1D() * majorant_ < st) {
-      ms.scattered = true;
-      ms.t = t;
-      ms.weight = albedo_->lookupColor(x);
-      return ms;
+  traverse(ray, t0, t1, [&](float ta, float tb, float m) {
+    if (m <= 0) return true;
+    const float inv = 1.0f / m;
+    float t = ta;
+    for (int i = 0; i < (1 << 20); ++i) {
+      t -= std::log1p(-rng.next1D()) * inv;
+      if (t >= tb) return true;
+      Vec3 x = ray.at(t);
+      float st = scale_ * density_->lookupFloat(x);
+      if (rng.next1D() * m < st) {
+        ms.scattered = true;
+        ms.t = t;
+        ms.weight = albedo_->lookupColor(x);
+        return false;
+      }
     }
-  }
+    return true;
+  });
   return ms;
 }
 
 Color HeterogeneousMedium::transmittance(const Ray& ray, float tMax, Rng& rng) const {
   float t0, t1;
   if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return Color(1.0f);
-  // Ratio tracking: the product of (1 - sigma_t / sigma_bar) at the tentative collisions.
-  const float inv = 1.0f / majorant_;
-  float tr = 1.0f, t = t0;
-  for (int i = 0; i < (1 << 24) && tr > 0; ++i) {
-    t -= std::log1p(-rng.next1D()) * inv;
-    if (t >= t1) break;
-    tr *= 1.0f - scale_ * density_->lookupFloat(ray.at(t)) * inv;
-  }
+  // Ratio tracking: the product of (1 - sigma_t / majorant) at the tentative collisions.
+  float tr = 1.0f;
+  traverse(ray, t0, t1, [&](float ta, float tb, float m) {
+    if (m <= 0) return true;
+    const float inv = 1.0f / m;
+    float t = ta;
+    for (int i = 0; i < (1 << 20); ++i) {
+      t -= std::log1p(-rng.next1D()) * inv;
+      if (t >= tb) return true;
+      tr *= 1.0f - scale_ * density_->lookupFloat(ray.at(t)) * inv;
+      if (tr <= 0) return false;
+    }
+    return true;
+  });
   return Color(std::max(tr, 0.0f));
 }
 
@@ -131,9 +210,11 @@ Color HeterogeneousMedium::sigmaS(const Vec3& p) const {
 }
 
 std::string HeterogeneousMedium::describe() const {
-  return fmt::format("heterogeneous density={} albedo={} scale={} majorant={} phase={}",
-                     density_->describe(), albedo_->describe(), scale_, majorant_,
-                     phase_->describe());
+  return fmt::format(
+      "heterogeneous density={} albedo={} scale={} majorant={} ({}x{}x{} majorant cells) "
+      "phase={}",
+      density_->describe(), albedo_->describe(), scale_, majorant_, res_[0], res_[1], res_[2],
+      phase_->describe());
 }
 
 }  // namespace haze

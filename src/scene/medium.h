@@ -2,6 +2,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/color.h"
 #include "core/rng.h"
@@ -58,25 +59,38 @@ class HomogeneousMedium final : public Medium {
 // Mitsuba 0.6's heterogeneous medium: sigma_t(x) = scale density(x) (grey),
 // sigma_s(x) = sigma_t(x) albedo(x). Free flights by delta tracking (Woodcock et al.
 // 1965) and transmittance by ratio tracking (Cramer 1978; Novak et al. 2014), both
-// against the majorant scale * max density over the density's bounds, outside which the
-// medium is empty: unbiased.
+// unbiased, against a coarse majorant grid over the density's bounds (outside which
+// the medium is empty): the ray visits its cells in order, each with its own majorant,
+// so thin regions take few tentative collisions.
 class HeterogeneousMedium final : public Medium {
  public:
+  // majorantCells: cells per axis of the majorant grid; 0 = automatic (a quarter of the
+  // density grid's resolution, 1..64; 1 for unbounded volumes).
   HeterogeneousMedium(std::shared_ptr<const Volume> density, std::shared_ptr<const Volume> albedo,
-                      float scale);
+                      float scale, int majorantCells = 0);
   MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const override;
   Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
   Color sigmaS(const Vec3& p) const override;
   Color sigmaT(const Vec3& p) const override;
   float maxSigmaT() const override { return majorant_; }
   std::string describe() const override;
+  // The majorant of the cell holding p (0 outside the bounds); for tests.
+  float majorantAt(const Vec3& p) const;
 
  private:
   // The part [t0, t1) of [0, tMax) inside the density's bounds; false if none.
   bool clip(const Ray& ray, float tMax, float& t0, float& t1) const;
+  // Calls f(ta, tb, majorant) for the majorant cells along [t0, t1) in order, until f
+  // returns false.
+  template <class F>
+  void traverse(const Ray& ray, float t0, float t1, F&& f) const;
   std::shared_ptr<const Volume> density_, albedo_;
   float scale_, majorant_;
   Bounds3 bounds_;
+  bool grid_ = false;
+  int res_[3] = {1, 1, 1};
+  Vec3 cellSize_;
+  std::vector<float> cellMajorant_;  // scale * cell maxima
 };
 
 }  // namespace haze

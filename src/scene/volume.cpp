@@ -19,7 +19,10 @@ std::string ConstVolume::describe() const {
 }
 
 GridVolume::GridVolume(GridData data, const Transform& toWorld, std::string source)
-    : d_(std::move(data)), worldToLocal_(toWorld.inverse()), source_(std::move(source)) {
+    : d_(std::move(data)),
+      toWorld_(toWorld),
+      worldToLocal_(toWorld.inverse()),
+      source_(std::move(source)) {
   for (float v : d_.values) max_ = std::max(max_, v);
   for (int i = 0; i < 8; ++i) {
     Vec3 c((i & 1) ? d_.box.hi.x : d_.box.lo.x, (i & 2) ? d_.box.hi.y : d_.box.lo.y,
@@ -88,6 +91,53 @@ Color GridVolume::lookupColor(const Vec3& p) const {
     v += (d_.channels >= 3 ? Color(px[0], px[1], px[2]) : Color(px[0])) * c.w[i];
   }
   return v;
+}
+
+std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, int rz) const {
+  // Each grid cell's trilinear values are bounded by its 8 corner values; the cell's
+  // world box (its transformed corners) overlaps some majorant cells, each of which
+  // takes that bound. Conservative for any toWorld.
+  std::vector<float> out(size_t(rx) * size_t(ry) * size_t(rz), 0.0f);
+  const Vec3 ext = box.hi - box.lo;
+  const int res[3] = {rx, ry, rz};
+  const int n[3] = {d_.nx, d_.ny, d_.nz};
+  Vec3 step;
+  for (int a = 0; a < 3; ++a)
+    step[a] = n[a] > 1 ? (d_.box.hi[a] - d_.box.lo[a]) / float(n[a] - 1) : 0.0f;
+  auto value = [&](int x, int y, int z) {
+    return d_.values[((size_t(z) * size_t(d_.ny) + size_t(y)) * size_t(d_.nx) + size_t(x)) *
+                     size_t(d_.channels)];
+  };
+  for (int z = 0; z < std::max(d_.nz - 1, 1); ++z)
+    for (int y = 0; y < std::max(d_.ny - 1, 1); ++y)
+      for (int x = 0; x < std::max(d_.nx - 1, 1); ++x) {
+        int x1 = std::min(x + 1, d_.nx - 1), y1 = std::min(y + 1, d_.ny - 1),
+            z1 = std::min(z + 1, d_.nz - 1);
+        float m = 0;
+        Bounds3 wb;
+        for (int i = 0; i < 8; ++i) {
+          int xi = (i & 1) ? x1 : x, yi = (i & 2) ? y1 : y, zi = (i & 4) ? z1 : z;
+          m = std::max(m, value(xi, yi, zi));
+          Vec3 local = d_.box.lo + Vec3(float(xi) * step.x, float(yi) * step.y, float(zi) * step.z);
+          wb.expand(toWorld_.point(local));
+        }
+        if (m <= 0) continue;
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+          float f0 = ext[a] > 0 ? (wb.lo[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+          float f1 = ext[a] > 0 ? (wb.hi[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+          // A little slack against rounding at cell faces.
+          lo[a] = std::clamp(int(std::floor(f0 - 1e-3f)), 0, res[a] - 1);
+          hi[a] = std::clamp(int(std::floor(f1 + 1e-3f)), 0, res[a] - 1);
+        }
+        for (int k = lo[2]; k <= hi[2]; ++k)
+          for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0]; ++i) {
+              float& o = out[(size_t(k) * size_t(ry) + size_t(j)) * size_t(rx) + size_t(i)];
+              o = std::max(o, m);
+            }
+      }
+  return out;
 }
 
 std::string GridVolume::describe() const {

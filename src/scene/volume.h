@@ -19,6 +19,9 @@ class Volume {
   virtual float maxFloat() const = 0;                  // an upper bound of lookupFloat
   // World-space box outside which the volume is zero (constvolume: everywhere).
   virtual Bounds3 bounds() const = 0;
+  // Upper bounds of lookupFloat over the cells of a rx x ry x rz grid over the world
+  // box `box` (x fastest): for the majorant grid of a heterogeneous medium.
+  virtual std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const = 0;
   virtual std::string describe() const = 0;
 };
 
@@ -29,6 +32,9 @@ class ConstVolume final : public Volume {
   Color lookupColor(const Vec3&) const override { return v_; }
   float maxFloat() const override { return v_.r; }
   Bounds3 bounds() const override;
+  std::vector<float> cellMaxima(const Bounds3&, int rx, int ry, int rz) const override {
+    return std::vector<float>(size_t(rx) * size_t(ry) * size_t(rz), v_.r);
+  }
   std::string describe() const override;
 
  private:
@@ -52,6 +58,7 @@ class GridVolume final : public Volume {
   Color lookupColor(const Vec3& p) const override;
   float maxFloat() const override { return max_; }
   Bounds3 bounds() const override { return worldBounds_; }
+  std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const override;
   std::string describe() const override;
   const GridData& data() const { return d_; }
 
@@ -59,7 +66,7 @@ class GridVolume final : public Volume {
   // Grid coordinates of p, and whether it lies inside the grid.
   bool gridCoords(const Vec3& p, float& x, float& y, float& z) const;
   GridData d_;
-  Transform worldToLocal_;
+  Transform toWorld_, worldToLocal_;
   Bounds3 worldBounds_;
   float max_ = 0;
   std::string source_;
