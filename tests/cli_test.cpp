@@ -256,6 +256,20 @@ TEST(Cli, IntegratorParametersFromTheCommandLine) {
   }
 }
 
+TEST(Cli, SmokeWritesAVolFileOrExitsTwo) {
+  fs::path out = tempDir() / "plume.vol";
+  Result r = run("smoke " + out.string() + " --res 12 --steps 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(fs::file_size(out), 48u + 4u * 12u * 18u * 12u);
+  for (const std::string& bad :
+       {"smoke " + (tempDir() / "plume.exr").string(), "smoke " + out.string() + " --res 2",
+        "smoke " + (tempDir() / "nodir" / "p.vol").string(), std::string("smoke")}) {
+    r = run(bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(tempDir() / "plume.exr"));
+}
+
 TEST(Cli, SigintWritesTheFinishedPasses) {
   fs::path scene = writeScene("sigint.xml", kGoodScene);
   fs::path out = tempDir() / "sigint.exr", stats = tempDir() / "sigint.json";

@@ -2,6 +2,7 @@
 // and ratio tracking against closed forms, a constant grid against the homogeneous
 // medium, bad volume files.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include "loader_fixture.h"
 #include "render_util.h"
 #include "scene/medium.h"
+#include "scene/smoke_sim.h"
 #include "test_files.h"
 
 namespace haze {
@@ -274,6 +276,65 @@ TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithBothPhotonEstimates)
         "noise alone %.5f\n",
         estimate, diff, expected);
     EXPECT_LT(diff, 1.5 * expected) << estimate;
+  }
+}
+
+TEST(Smoke, PlumeRisesAndIsTheSameForAnyThreadCount) {
+  SmokeSettings st;
+  st.nx = st.nz = 16;
+  st.ny = 24;
+  st.steps = 30;
+  GridData a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    a = simulateSmoke(st);
+  }
+  b = simulateSmoke(st);
+  ASSERT_EQ(a.values.size(), size_t(16 * 24 * 16));
+  EXPECT_EQ(std::memcmp(a.values.data(), b.values.data(), 4 * a.values.size()), 0);
+  // Density is finite, >= 0, and its centre of mass rises with time.
+  auto heightOfMass = [](const GridData& g) {
+    double m = 0, my = 0;
+    for (int z = 0; z < g.nz; ++z)
+      for (int y = 0; y < g.ny; ++y)
+        for (int x = 0; x < g.nx; ++x) {
+          float v = g.values[(size_t(z) * size_t(g.ny) + size_t(y)) * size_t(g.nx) + size_t(x)];
+          EXPECT_TRUE(std::isfinite(v) && v >= 0);
+          m += v;
+          my += v * y;
+        }
+    return my / m;
+  };
+  st.steps = 10;
+  double early = heightOfMass(simulateSmoke(st));
+  double late = heightOfMass(a);
+  std::printf("[ figures  ] smoke centre of mass: cell %.2f after 10 steps, %.2f after 30\n", early,
+              late);
+  EXPECT_GT(late, early + 1.0);
+}
+
+TEST(Smoke, ShippedSceneRendersWithEveryIntegrator) {
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/rising-smoke.xml", {{"res", "12"}});
+  for (const char* name : {"volpath", "photonmapper"}) {
+    Properties p("integrator", name, {});
+    if (std::string(name) == "photonmapper") {
+      p.set("volumePhotons", Properties::Kind::Integer, 20000LL, {});
+      p.set("globalPhotons", Properties::Kind::Integer, 20000LL, {});
+      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
+    }
+    auto integ = makeIntegrator(p);
+    RenderOptions opt;
+    opt.spp = 4;
+    RenderStats rs;
+    Image img = render(*scene, *integ, opt, rs);
+    double sum = 0;
+    for (const Color& c : img.pixels) {
+      EXPECT_TRUE(c.isFinite() && c.minValue() >= 0) << name;
+      sum += c.g;
+    }
+    EXPECT_GT(sum, 0) << name;
+    EXPECT_EQ(rs.nonFiniteSamples, 0u) << name;
   }
 }
 

@@ -46,6 +46,13 @@ int main(int argc, char** argv) {
                    "image of the same size; only pixels with a channel > 0 count");
   diff->add_option("--json", diffArgs.jsonFile, "write the figures as JSON");
 
+  SmokeArgs smokeArgs;
+  auto* smoke = app.add_subcommand("smoke", "simulate a rising smoke plume into a .vol grid");
+  smoke->add_option("output", smokeArgs.output, "output .vol file")->required();
+  smoke->add_option("--res", smokeArgs.resolution, "cells across (8..256; default 48)");
+  smoke->add_option("--steps", smokeArgs.steps, "simulation steps (default 110)");
+  smoke->add_option("--seed", smokeArgs.seed, "the source's swirl");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -58,6 +65,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*smoke) return runSmoke(smokeArgs);
     if (*render) {
       for (const auto& d : defines) addDefine(r.defines, d);
       return runRender(r);

@@ -30,6 +30,14 @@ struct DiffArgs {
 };
 
 int runRender(const RenderArgs& args);
+
+struct SmokeArgs {
+  std::string output;
+  int resolution = 48;  // cells across; the plume's grid is res x 1.5 res x res
+  int steps = 110;
+  unsigned seed = 1;
+};
+int runSmoke(const SmokeArgs& args);
 // integrator: replaces the scene's integrator when not empty.
 int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines,
             const std::string& integrator, const std::vector<std::string>& params);
