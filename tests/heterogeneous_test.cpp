@@ -338,6 +338,40 @@ TEST(Smoke, ShippedSceneRendersWithEveryIntegrator) {
   }
 }
 
+TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
+  // The rising smoke at 16x16: the march and the beam estimate approach a volpath
+  // reference (4096 spp) as photons grow x4, x16.
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/rising-smoke.xml", {{"res", "16"}});
+  auto renderWith = [&](Integrator& integ, int spp, uint64_t seed) {
+    RenderOptions opt;
+    opt.spp = spp;
+    opt.seed = seed;
+    RenderStats st;
+    return render(*scene, integ, opt, st);
+  };
+  VolPathIntegrator vp(Properties("integrator", "volpath", {}));
+  Image ref = renderWith(vp, 4096, 1);
+  for (const char* estimate : {"march", "beam"}) {
+    double prev = 1e30;
+    for (long long n : {8000LL, 32000LL, 128000LL}) {
+      Properties p("integrator", "photonmapper", {});
+      p.set("volumeEstimate", Properties::Kind::String, std::string(estimate), {});
+      p.set("volumePhotons", Properties::Kind::Integer, n, {});
+      p.set("globalPhotons", Properties::Kind::Integer, n, {});
+      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
+      PhotonMapperIntegrator pm(p);
+      ImageDiff d = compareImages(renderWith(pm, 64, 2), ref, nullptr);
+      std::printf(
+          "[ figures  ] rising smoke, %s, %6lld photons per map: relMSE %.5f, mean bias "
+          "%+.5f\n",
+          estimate, n, d.relMse, d.meanBias);
+      EXPECT_LT(d.relMse, prev) << estimate << " " << n;
+      prev = d.relMse;
+    }
+  }
+}
+
 TEST_F(VolumeTest, BadVolFilesAreOneLineErrors) {
   auto volScene = [&](const std::string& file) {
     return scene(R"(<medium type="heterogeneous" id="m">
