@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace haze {
@@ -76,6 +77,14 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
   const float g = hg ? hg->g() : 0.0f;
   const auto* homogeneous = dynamic_cast<const HomogeneousMedium*>(&medium);
   const Color sigmaT = homogeneous ? homogeneous->sigmaT(ray.o) : Color(0.0f);
+  // Elsewhere one transmittance estimate advances along the ray through the photons in
+  // order of t_p: Tr(0, t_k) is the product of independent unbiased estimates over
+  // [t_{i-1}, t_i), hence unbiased itself, and the whole ray costs one tracking pass.
+  if (!homogeneous)
+    std::sort(scratch.begin(), scratch.end(),
+              [](const BeamHit& a, const BeamHit& b) { return a.t < b.t; });
+  Color running(1.0f);
+  float runningT = 0;
   Color sum(0.0f);
   for (const BeamHit& h : scratch) {
     const Photon& ph = map[h.index];
@@ -92,9 +101,17 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
       p = henyeyGreenstein(-dot(wo, ph.direction()), g);
     else
       p = phase.eval(wo, ph.direction());
-    Color tr = homogeneous ? Color(std::exp(-sigmaT.r * h.t), std::exp(-sigmaT.g * h.t),
-                                   std::exp(-sigmaT.b * h.t))
-                           : medium.transmittance(ray, h.t, rng);
+    Color tr;
+    if (homogeneous) {
+      tr = Color(std::exp(-sigmaT.r * h.t), std::exp(-sigmaT.g * h.t), std::exp(-sigmaT.b * h.t));
+    } else {
+      if (h.t > runningT) {
+        running *= medium.transmittance({ray.at(runningT), ray.d, kInfinity}, h.t - runningT, rng);
+        runningT = h.t;
+      }
+      if (running.isBlack()) break;
+      tr = running;
+    }
     sum += tr * ph.power * (p * w);
   }
   return sum;
