@@ -151,15 +151,11 @@ void HeterogeneousMedium::traverse(const Ray& ray, float t0, float t1, F&& f) co
   }
 }
 
-MediumSample HeterogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
-  MediumSample ms;
-  ms.t = tMax;
-  float t0, t1;
-  if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return ms;
-  // Delta tracking: tentative collisions at each cell's majorant rate (restarting at the
-  // cell's exit is exact: the exponential is memoryless); a real one with probability
-  // sigma_t(x) / majorant. The collision weight is then sigma_s / sigma_t (the albedo),
-  // and passing the segment has weight 1 (grey sigma_t).
+template <class F>
+void HeterogeneousMedium::track(const Ray& ray, float t0, float t1, Rng& rng, F&& f) const {
+  // Tentative collisions at each cell's majorant rate; restarting at a cell's exit is
+  // exact, the exponential being memoryless. f(t, x, sigma_t(x), majorant) returns false
+  // to stop.
   traverse(ray, t0, t1, [&](float ta, float tb, float m) {
     if (m <= 0) return true;
     const float inv = 1.0f / m;
@@ -168,15 +164,26 @@ MediumSample HeterogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng
       t -= std::log1p(-rng.next1D()) * inv;
       if (t >= tb) return true;
       Vec3 x = ray.at(t);
-      float st = scale_ * density_->lookupFloat(x);
-      if (rng.next1D() * m < st) {
-        ms.scattered = true;
-        ms.t = t;
-        ms.weight = albedo_->lookupColor(x);
-        return false;
-      }
+      if (!f(t, x, scale_ * density_->lookupFloat(x), m)) return false;
     }
     return true;
+  });
+}
+
+MediumSample HeterogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
+  MediumSample ms;
+  ms.t = tMax;
+  float t0, t1;
+  if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return ms;
+  // Delta tracking: a tentative collision is real with probability sigma_t / majorant.
+  // The collision weight is then sigma_s / sigma_t (the albedo), and passing the
+  // segment has weight 1 (grey sigma_t).
+  track(ray, t0, t1, rng, [&](float t, const Vec3& x, float st, float m) {
+    if (rng.next1D() * m >= st) return true;
+    ms.scattered = true;
+    ms.t = t;
+    ms.weight = albedo_->lookupColor(x);
+    return false;
   });
   return ms;
 }
@@ -186,17 +193,9 @@ Color HeterogeneousMedium::transmittance(const Ray& ray, float tMax, Rng& rng) c
   if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return Color(1.0f);
   // Ratio tracking: the product of (1 - sigma_t / majorant) at the tentative collisions.
   float tr = 1.0f;
-  traverse(ray, t0, t1, [&](float ta, float tb, float m) {
-    if (m <= 0) return true;
-    const float inv = 1.0f / m;
-    float t = ta;
-    for (int i = 0; i < (1 << 20); ++i) {
-      t -= std::log1p(-rng.next1D()) * inv;
-      if (t >= tb) return true;
-      tr *= 1.0f - scale_ * density_->lookupFloat(ray.at(t)) * inv;
-      if (tr <= 0) return false;
-    }
-    return true;
+  track(ray, t0, t1, rng, [&](float, const Vec3&, float st, float m) {
+    tr *= 1.0f - st / m;
+    return tr > 0;
   });
   return Color(std::max(tr, 0.0f));
 }

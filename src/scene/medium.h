@@ -84,6 +84,9 @@ class HeterogeneousMedium final : public Medium {
   // returns false.
   template <class F>
   void traverse(const Ray& ray, float t0, float t1, F&& f) const;
+  // The tentative collisions of delta and ratio tracking along [t0, t1).
+  template <class F>
+  void track(const Ray& ray, float t0, float t1, Rng& rng, F&& f) const;
   std::shared_ptr<const Volume> density_, albedo_;
   float scale_, majorant_;
   Bounds3 bounds_;
