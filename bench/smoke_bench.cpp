@@ -1,0 +1,66 @@
+// Render time of scenes/rising-smoke.xml per integrator (64x64), each with its error
+// against a volpath reference of 2048 spp rendered once: volpath at 64 spp, the march
+// and the beam estimate at 16 spp with 50000 volume and 20000 global photons.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "integrators/render.h"
+#include "io/image_compare.h"
+#include "io/scene_loader.h"
+
+namespace haze {
+namespace {
+
+const Scene& smoke64() {
+  static std::unique_ptr<Scene> s =
+      loadScene(HAZE_SOURCE_DIR "/scenes/rising-smoke.xml", {{"res", "64"}});
+  return *s;
+}
+
+Image renderWith(Integrator& integ, int spp, uint64_t seed) {
+  RenderOptions opt;
+  opt.spp = spp;
+  opt.seed = seed;
+  RenderStats st;
+  return render(smoke64(), integ, opt, st);
+}
+
+const Image& reference() {
+  static Image ref = [] {
+    auto vp = makeIntegrator(Properties("integrator", "volpath", {}));
+    return renderWith(*vp, 2048, 99);
+  }();
+  return ref;
+}
+
+void BM_SmokeRender(benchmark::State& state) {
+  const Image& ref = reference();
+  const int which = int(state.range(0));  // 0 volpath, 1 march, 2 beam
+  Properties p("integrator", which == 0 ? "volpath" : "photonmapper", {});
+  if (which > 0) {
+    p.set("volumeEstimate", Properties::Kind::String, std::string(which == 1 ? "march" : "beam"),
+          {});
+    p.set("volumePhotons", Properties::Kind::Integer, 50000LL, {});
+    p.set("globalPhotons", Properties::Kind::Integer, 20000LL, {});
+    p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
+  }
+  double relMse = 0;
+  uint64_t seed = 1;
+  for (auto _ : state) {
+    auto integ = makeIntegrator(p);
+    relMse += compareImages(renderWith(*integ, which == 0 ? 64 : 16, seed++), ref, nullptr).relMse;
+  }
+  state.counters["relMSE"] = relMse / double(state.iterations());
+  state.SetLabel(which == 0 ? "volpath 64 spp" : (which == 1 ? "march 16 spp" : "beam 16 spp"));
+}
+BENCHMARK(BM_SmokeRender)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(2);
+
+}  // namespace
+}  // namespace haze
