@@ -100,7 +100,6 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   emitted_ += photons_.emittedPaths;
   traceSeconds_ += photons_.traceSeconds;
   buildSeconds_ += photons_.buildSeconds;
-  ++passes_;
   if (pass == 0) {
     for (int m = 0; m < kMapKinds; ++m) {
       if (s.wanted[m] == 0 || photons_.full[m]) continue;

@@ -60,7 +60,6 @@ class PhotonMapperIntegrator final : public Integrator {
   // Totals over passes.
   uint64_t emitted_ = 0;
   double traceSeconds_ = 0, buildSeconds_ = 0;
-  int passes_ = 0;
 };
 
 }  // namespace haze

@@ -158,7 +158,6 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
                                 : std::max<uint64_t>(uint64_t(1) << 20, 16 * totalWanted);
   const uint64_t chunk = 4096;
   uint64_t next = 0;  // paths traced so far
-  bool stoppedEarly = false;
 
   auto allDone = [&] { return std::all_of(done.begin(), done.end(), [](bool d) { return d; }); };
   while (emitter.hasLights() && !allDone() && next < maxPaths) {
@@ -229,11 +228,10 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       uint64_t have = collected[m].size();
       bool othersDone = true;
       for (int o = 0; o < kMapKinds; ++o) othersDone = othersDone && (o == m || done[o]);
-      double projected = have ? double(settings.wanted[m]) * double(next) / double(have) : 1e300;
-      if ((have == 0 && othersDone && next >= (uint64_t(1) << 16)) || projected > 1.5 * maxPaths) {
-        done[m] = true;
-        stoppedEarly = true;
-      }
+      bool empty = have == 0 && othersDone && next >= (uint64_t(1) << 16);
+      bool tooSlow =
+          have > 0 && double(settings.wanted[m]) * double(next) / double(have) > 1.5 * maxPaths;
+      if (empty || tooSlow) done[m] = true;
     }
   }
   result.emittedPaths = next;
@@ -243,7 +241,6 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       result.capped = true;
     }
   }
-  (void)stoppedEarly;
   // Divide by the number of paths each map was traced from.
   for (int m = 0; m < kMapKinds; ++m) {
     auto& ph = collected[m];
