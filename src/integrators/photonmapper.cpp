@@ -199,8 +199,9 @@ Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tM
   const float dt = step_;
   const bool infinite = !(tMax < kInfinity);
   const Vec3 wo = -ray.d;
+  TransmittanceWalk walk(medium, ray, rng);
   for (float t = rng.next1D() * dt; t < tMax; t += dt) {
-    Color tr = medium.transmittance(ray, t, rng);
+    Color tr = walk.to(t);
     if (infinite && tr.maxValue() < 1e-4f) break;  // the rest is negligible
     Vec3 x = ray.at(t);
     Color est = photons ? volumeEstimate(medium, x, wo) : Color(0.0f);

@@ -70,23 +70,20 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
   if (scratch.empty()) return Color(0.0f);
   const PhaseFunction& phase = medium.phase();
   const Vec3 wo = -ray.d;
-  // The common cases without a virtual call per photon: Henyey-Greenstein (isotropic is
-  // g = 0) and the closed-form transmittance of a homogeneous medium.
+  // The common phase functions without a virtual call per photon.
   const auto* hg = dynamic_cast<const HenyeyGreenstein*>(&phase);
   const bool iso = dynamic_cast<const IsotropicPhase*>(&phase) != nullptr;
   const float g = hg ? hg->g() : 0.0f;
-  const auto* homogeneous = dynamic_cast<const HomogeneousMedium*>(&medium);
-  const Color sigmaT = homogeneous ? homogeneous->sigmaT(ray.o) : Color(0.0f);
-  // Elsewhere one transmittance estimate advances along the ray through the photons in
-  // order of t_p: Tr(0, t_k) is the product of independent unbiased estimates over
-  // [t_{i-1}, t_i), hence unbiased itself, and the whole ray costs one tracking pass.
-  if (!homogeneous)
+  // Outside homogeneous media one transmittance estimate advances along the ray
+  // through the photons in order of t_p (TransmittanceWalk).
+  TransmittanceWalk tr(medium, ray, rng);
+  if (!tr.anyOrder())
     std::sort(scratch.begin(), scratch.end(),
               [](const BeamHit& a, const BeamHit& b) { return a.t < b.t; });
-  Color running(1.0f);
-  float runningT = 0;
   Color sum(0.0f);
   for (const BeamHit& h : scratch) {
+    Color t = tr.to(h.t);
+    if (t.isBlack() && !tr.anyOrder()) break;  // and so is every later photon
     const Photon& ph = map[h.index];
     float r2 = radii[h.index] * radii[h.index];
     float w = 1.0f / (kPi * r2);
@@ -101,18 +98,7 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
       p = henyeyGreenstein(-dot(wo, ph.direction()), g);
     else
       p = phase.eval(wo, ph.direction());
-    Color tr;
-    if (homogeneous) {
-      tr = Color(std::exp(-sigmaT.r * h.t), std::exp(-sigmaT.g * h.t), std::exp(-sigmaT.b * h.t));
-    } else {
-      if (h.t > runningT) {
-        running *= medium.transmittance({ray.at(runningT), ray.d, kInfinity}, h.t - runningT, rng);
-        runningT = h.t;
-      }
-      if (running.isBlack()) break;
-      tr = running;
-    }
-    sum += tr * ph.power * (p * w);
+    sum += t * ph.power * (p * w);
   }
   return sum;
 }

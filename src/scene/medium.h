@@ -96,4 +96,36 @@ class HeterogeneousMedium final : public Medium {
   std::vector<float> cellMajorant_;  // scale * cell maxima
 };
 
+// Tr(0, t) along one ray for non-decreasing t (a march, or photons sorted by their
+// projection): the closed form in a homogeneous medium; elsewhere one estimate
+// advanced from the previous t, multiplying independent unbiased estimates of
+// consecutive segments (so each Tr(0, t) is unbiased) and costing one tracking pass
+// for the whole walk.
+class TransmittanceWalk {
+ public:
+  TransmittanceWalk(const Medium& medium, const Ray& ray, Rng& rng)
+      : medium_(medium),
+        homogeneous_(dynamic_cast<const HomogeneousMedium*>(&medium)),
+        ray_(ray),
+        rng_(rng) {}
+  // In a homogeneous medium t may come in any order.
+  bool anyOrder() const { return homogeneous_ != nullptr; }
+  Color to(float t) {
+    if (homogeneous_) return homogeneous_->transmittance(t);
+    if (t > t_ && !tr_.isBlack()) {
+      tr_ *= medium_.transmittance({ray_.at(t_), ray_.d, kInfinity}, t - t_, rng_);
+      t_ = t;
+    }
+    return tr_;
+  }
+
+ private:
+  const Medium& medium_;
+  const HomogeneousMedium* homogeneous_;
+  Ray ray_;
+  Rng& rng_;
+  float t_ = 0;
+  Color tr_{1.0f};
+};
+
 }  // namespace haze
