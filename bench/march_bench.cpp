@@ -7,45 +7,24 @@
 #include <memory>
 
 #include "integrators/photonmapper.h"
-#include "integrators/render.h"
-#include "integrators/volpath.h"
-#include "io/image_compare.h"
-#include "io/scene_loader.h"
+#include "referenced_scene.h"
 
 namespace haze {
 namespace {
 
-const Scene& cornell64() {
-  static std::unique_ptr<Scene> s =
-      loadScene(HAZE_SOURCE_DIR "/scenes/smoky-cornell.xml", {{"res", "64"}});
-  return *s;
-}
-
-Image renderWith(Integrator& integ, int spp, uint64_t seed) {
-  RenderOptions opt;
-  opt.spp = spp;
-  opt.seed = seed;
-  RenderStats st;
-  return render(cornell64(), integ, opt, st);
-}
-
-const Image& reference() {
-  static Image ref = [] {
-    VolPathIntegrator vp(Properties("integrator", "volpath", {}));
-    return renderWith(vp, 1024, 99);
-  }();
-  return ref;
+const ReferencedScene& cornell64() {
+  static ReferencedScene s(HAZE_SOURCE_DIR "/scenes/smoky-cornell.xml", 64, 1024);
+  return s;
 }
 
 void BM_MarchRender(benchmark::State& state) {
-  const Image& ref = reference();
+  const ReferencedScene& scene = cornell64();
   Properties props("integrator", "photonmapper", {});
   double relMse = 0, steps = 0;
   uint64_t seed = 1;
   for (auto _ : state) {
     PhotonMapperIntegrator pm(props);
-    Image img = renderWith(pm, 4, seed++);
-    relMse += compareImages(img, ref, nullptr).relMse;
+    relMse += scene.relMse(pm, 4, seed++);
     steps = pm.stepSize();
   }
   state.counters["relMSE"] = relMse / double(state.iterations());

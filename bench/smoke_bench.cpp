@@ -5,37 +5,18 @@
 
 #include <memory>
 
-#include "integrators/render.h"
-#include "io/image_compare.h"
-#include "io/scene_loader.h"
+#include "referenced_scene.h"
 
 namespace haze {
 namespace {
 
-const Scene& smoke64() {
-  static std::unique_ptr<Scene> s =
-      loadScene(HAZE_SOURCE_DIR "/scenes/rising-smoke.xml", {{"res", "64"}});
-  return *s;
-}
-
-Image renderWith(Integrator& integ, int spp, uint64_t seed) {
-  RenderOptions opt;
-  opt.spp = spp;
-  opt.seed = seed;
-  RenderStats st;
-  return render(smoke64(), integ, opt, st);
-}
-
-const Image& reference() {
-  static Image ref = [] {
-    auto vp = makeIntegrator(Properties("integrator", "volpath", {}));
-    return renderWith(*vp, 2048, 99);
-  }();
-  return ref;
+const ReferencedScene& smoke64() {
+  static ReferencedScene s(HAZE_SOURCE_DIR "/scenes/rising-smoke.xml", 64, 2048);
+  return s;
 }
 
 void BM_SmokeRender(benchmark::State& state) {
-  const Image& ref = reference();
+  const ReferencedScene& scene = smoke64();
   const int which = int(state.range(0));  // 0 volpath, 1 march, 2 beam
   Properties p("integrator", which == 0 ? "volpath" : "photonmapper", {});
   if (which > 0) {
@@ -49,7 +30,7 @@ void BM_SmokeRender(benchmark::State& state) {
   uint64_t seed = 1;
   for (auto _ : state) {
     auto integ = makeIntegrator(p);
-    relMse += compareImages(renderWith(*integ, which == 0 ? 64 : 16, seed++), ref, nullptr).relMse;
+    relMse += scene.relMse(*integ, which == 0 ? 64 : 16, seed++);
   }
   state.counters["relMSE"] = relMse / double(state.iterations());
   state.SetLabel(which == 0 ? "volpath 64 spp" : (which == 1 ? "march 16 spp" : "beam 16 spp"));

@@ -161,11 +161,7 @@ class BeamConvergence : public ::testing::Test {
     scene_ = loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "24"}})
                  .release();
     VolPathIntegrator volpath(Properties("integrator", "volpath", {}));
-    RenderOptions opt;
-    opt.spp = 4096;
-    opt.seed = 1;
-    RenderStats st;
-    ref_ = new Image(render(*scene_, volpath, opt, st));
+    ref_ = new Image(render(*scene_, volpath, 4096, 1));
   }
   static void TearDownTestSuite() {
     delete scene_;

@@ -259,11 +259,7 @@ TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithBothPhotonEstimates)
     p.set("globalPhotons", Properties::Kind::Integer, 50000LL, {});
     auto renderWith = [&](const Scene& s, uint64_t seed) {
       PhotonMapperIntegrator pm(p);
-      RenderOptions opt;
-      opt.spp = 32;
-      opt.seed = seed;
-      RenderStats st;
-      return render(s, pm, opt, st);
+      return render(s, pm, 32, seed);
     };
     Image a = renderWith(*homScene, 1), b = renderWith(*homScene, 2);
     Image h = renderWith(*hetScene, 3), h2 = renderWith(*hetScene, 4);
@@ -343,15 +339,8 @@ TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
   // reference (4096 spp) as photons grow x4, x16.
   auto scene =
       loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/rising-smoke.xml", {{"res", "16"}});
-  auto renderWith = [&](Integrator& integ, int spp, uint64_t seed) {
-    RenderOptions opt;
-    opt.spp = spp;
-    opt.seed = seed;
-    RenderStats st;
-    return render(*scene, integ, opt, st);
-  };
   VolPathIntegrator vp(Properties("integrator", "volpath", {}));
-  Image ref = renderWith(vp, 4096, 1);
+  Image ref = render(*scene, vp, 4096, 1);
   for (const char* estimate : {"march", "beam"}) {
     double prev = 1e30;
     for (long long n : {8000LL, 32000LL, 128000LL}) {
@@ -361,7 +350,7 @@ TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
       p.set("globalPhotons", Properties::Kind::Integer, n, {});
       p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
       PhotonMapperIntegrator pm(p);
-      ImageDiff d = compareImages(renderWith(pm, 64, 2), ref, nullptr);
+      ImageDiff d = compareImages(render(*scene, pm, 64, 2), ref, nullptr);
       std::printf(
           "[ figures  ] rising smoke, %s, %6lld photons per map: relMSE %.5f, mean bias "
           "%+.5f\n",

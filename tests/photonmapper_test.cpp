@@ -174,25 +174,17 @@ TEST(PhotonMapper, AirLightSampledSingleScatteringIsUnbiased) {
 }
 
 // --- convergence to the reference path tracer ---
-Image renderImage(const Scene& scene, Integrator& integ, int spp, uint64_t seed) {
-  RenderOptions opt;
-  opt.spp = spp;
-  opt.seed = seed;
-  RenderStats st;
-  return render(scene, integ, opt, st);
-}
-
 TEST(PhotonMapper, ConvergesToVolPathAsPhotonsGrow) {
   // The Smoky Cornell Box (chromatic homogeneous smoke, diffuse box, area light), 24x24.
   auto scene =
       loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "24"}});
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
-  Image ref = renderImage(*scene, volpath, 4096, 1);
+  Image ref = render(*scene, volpath, 4096, 1);
   double prev = 1e30, prevBias = 1e30;
   for (long long n : {16000, 64000, 256000}) {
     auto pm = photonMapper({{"volumePhotons", n}, {"globalPhotons", n}});
-    Image img = renderImage(*scene, *pm, 64, 2);
+    Image img = render(*scene, *pm, 64, 2);
     ImageDiff d = compareImages(img, ref, nullptr);
     std::printf("[ figures  ] %6lld photons per map: relMSE %.5f, RMSE %.5f, mean bias %+.5f\n", n,
                 d.relMse, d.rmse, d.meanBias);
@@ -221,17 +213,17 @@ TEST(PhotonMapper, CausticsThroughGlassAgreeWithVolPath) {
   auto scene = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
-  Image ref = renderImage(*scene, volpath, 4096, 1);
+  Image ref = render(*scene, volpath, 4096, 1);
   auto pm = photonMapper(
       {{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 100000}});
-  Image img = renderImage(*scene, *pm, 16, 2);
+  Image img = render(*scene, *pm, 16, 2);
   size_t deep = 0;
   for (const Photon& p : pm->photons().maps[kCausticMap].photons()) deep += p.depth >= 1;
   EXPECT_EQ(deep, pm->photons().maps[kCausticMap].size()) << "a caustic photon came directly";
   ASSERT_GE(pm->photons().maps[kCausticMap].size(), 100000u);
   auto noCaustics =
       photonMapper({{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 0}});
-  Image dark = renderImage(*scene, *noCaustics, 16, 2);
+  Image dark = render(*scene, *noCaustics, 16, 2);
   // The caustic on the floor below the sphere.
   const int x0 = 13, x1 = 19, y0 = 17, y1 = 22;
   double r = regionMean(ref, x0, x1, y0, y1), c = regionMean(img, x0, x1, y0, y1);
@@ -254,11 +246,11 @@ TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {
   Image a, b;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    a = renderImage(*scene, *pm, 4, 5);
+    a = render(*scene, *pm, 4, 5);
   }
   {
     tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
-    b = renderImage(*scene, *pm, 4, 5);
+    b = render(*scene, *pm, 4, 5);
   }
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << i;

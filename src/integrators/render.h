@@ -30,4 +30,13 @@ struct RenderStats {
 Image render(const Scene& scene, Integrator& integrator, const RenderOptions& opt,
              RenderStats& stats);
 
+// spp samples per pixel with the given seed (for tests and benchmarks).
+inline Image render(const Scene& scene, Integrator& integrator, int spp, uint64_t seed) {
+  RenderOptions opt;
+  opt.spp = spp;
+  opt.seed = seed;
+  RenderStats stats;
+  return render(scene, integrator, opt, stats);
+}
+
 }  // namespace haze
