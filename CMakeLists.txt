@@ -24,6 +24,12 @@ find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 QUIET)
+# OpenVDB (and the header-only NanoVDB) from Debian: plain library lookup, since its
+# FindOpenVDB module brings its own FindTBB.
+find_path(OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+find_path(NANOVDB_INCLUDE_DIR nanovdb/NanoVDB.h REQUIRED)
+find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
@@ -39,7 +45,8 @@ file(GLOB_RECURSE HAZE_SOURCES CONFIGURE_DEPENDS
 add_library(hazelib STATIC ${HAZE_SOURCES})
 target_include_directories(hazelib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hazelib PUBLIC embree TBB::tbb PkgConfig::OIIO pugixml::pugixml
-  fmt::fmt tinyobjloader::tinyobjloader)
+  fmt::fmt tinyobjloader::tinyobjloader ${OPENVDB_LIBRARY} PkgConfig::IMATH)
+target_include_directories(hazelib PRIVATE ${OPENVDB_INCLUDE_DIR} ${NANOVDB_INCLUDE_DIR})
 
 add_executable(haze src/app/main.cpp)
 target_link_libraries(haze PRIVATE hazelib)

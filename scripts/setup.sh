@@ -4,7 +4,7 @@
 set -euo pipefail
 PKGS=(cmake ninja-build g++ pkg-config
       libembree-dev libtbb-dev libopenimageio-dev libpugixml-dev
-      libcli11-dev libfmt-dev libtinyobjloader-dev
+      libcli11-dev libfmt-dev libtinyobjloader-dev libopenvdb-dev libnanovdb-dev libboost-dev
       libgtest-dev libbenchmark-dev)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -6,3 +6,4 @@ target_compile_definitions(haze_tests PRIVATE
 add_dependencies(haze_tests haze)
 include(GoogleTest)
 gtest_discover_tests(haze_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+target_include_directories(haze_tests PRIVATE ${OPENVDB_INCLUDE_DIR})

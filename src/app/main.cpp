@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
   diff->add_option("--json", diffArgs.jsonFile, "write the figures as JSON");
 
   SmokeArgs smokeArgs;
-  auto* smoke = app.add_subcommand("smoke", "simulate a rising smoke plume into a .vol grid");
-  smoke->add_option("output", smokeArgs.output, "output .vol file")->required();
+  auto* smoke =
+      app.add_subcommand("smoke", "simulate a rising smoke plume into a .vol or .vdb grid");
+  smoke->add_option("output", smokeArgs.output, "output .vol or .vdb file")->required();
   smoke->add_option("--res", smokeArgs.resolution, "cells across (8..256; default 48)");
   smoke->add_option("--steps", smokeArgs.steps, "simulation steps (default 110)");
   smoke->add_option("--seed", smokeArgs.seed, "the source's swirl");

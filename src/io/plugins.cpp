@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/log.h"
+#include "io/vdb_io.h"
 #include "io/vol_io.h"
 #include "scene/ior.h"
 
@@ -34,7 +35,7 @@ const std::vector<TypeTable>& typeTables() {
        {"obj", "ply", "rectangle", "cube", "disk", "sphere"},
        {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"}},
       {"medium", {"homogeneous", "heterogeneous"}, {}},
-      {"volume", {"constvolume", "gridvolume"}, {"hgridvolume", "volcache"}},
+      {"volume", {"constvolume", "gridvolume", "vdbvolume"}, {"hgridvolume", "volcache"}},
       {"phase",
        {"isotropic", "hg"},
        {"rayleigh", "kkay", "microflake", "mixturephase", "sssmicroflake"}},
@@ -289,6 +290,10 @@ void Builder::buildVolume(PluginSpec& s, Object& o) {
   auto path = xml::resolvePath(name, at.file);
   if (!path) throwInput(at, "volume file '{}' not found", name);
   Transform toWorld = p.getTransform("toWorld", Transform());
+  if (s.type == "vdbvolume") {
+    o.volume = readVdbVolume(*path, p.getString("grid", "density"), toWorld, at);
+    return;
+  }
   p.ignore({"sendData"}, "haze keeps every volume in memory");
   p.ignore({"min", "max"}, "haze takes the grid's box from the file");
   o.volume = std::make_shared<GridVolume>(readVol(*path, at), toWorld, name);
@@ -311,23 +316,14 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   if (!density)
     throwInput(s.loc, "<medium type=\"heterogeneous\"> needs a volume named \"density\"");
   if (!albedo) albedo = std::make_shared<ConstVolume>(Color(1.0f));
-  // Densities must be >= 0 and albedos in [0, 1]: checked on the grid data.
+  // Densities must be >= 0 and albedos in [0, 1], at every stored value.
   auto check = [&](const Volume& v, const char* what, float hi) {
-    if (const auto* g = dynamic_cast<const GridVolume*>(&v)) {
-      for (float x : g->data().values)
-        if (x < 0 || x > hi)
-          throwInput(s.loc,
-                     "<medium type=\"heterogeneous\">: the {} volume ({}) has a value {} "
-                     "outside [0, {}]",
-                     what, g->describe(), x, hi);
-    } else {
-      Color c = v.lookupColor(Vec3(0.0f));
-      if (c.minValue() < 0 || c.maxValue() > hi || !c.isFinite())
-        throwInput(s.loc,
-                   "<medium type=\"heterogeneous\">: the {} volume is ({}, {}, {}), outside "
-                   "[0, {}]",
-                   what, c.r, c.g, c.b, hi);
-    }
+    auto [lo, top] = v.valueRange();
+    if (!(lo >= 0 && top <= hi))
+      throwInput(s.loc,
+                 "<medium type=\"heterogeneous\">: the {} volume ({}) has values in [{}, {}], "
+                 "outside [0, {}]",
+                 what, v.describe(), lo, top, hi);
   };
   check(*density, "density", kInfinity);
   check(*albedo, "albedo", 1.0f);

@@ -69,8 +69,7 @@ HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const Volume> density,
     bounded = bounded && bounds_.lo[a] > -kInfinity && bounds_.hi[a] < kInfinity &&
               bounds_.hi[a] > bounds_.lo[a];
   if (!bounded) return;
-  const auto* g = dynamic_cast<const GridVolume*>(density_.get());
-  const int n[3] = {g ? g->data().nx : 1, g ? g->data().ny : 1, g ? g->data().nz : 1};
+  const std::array<int, 3> n = density_->resolution();
   for (int a = 0; a < 3; ++a)
     res_[a] = majorantCells > 0 ? majorantCells : std::clamp(n[a] / 4, 1, 64);
   cellMajorant_ = density_->cellMaxima(bounds_, res_[0], res_[1], res_[2]);

@@ -93,6 +93,12 @@ Color GridVolume::lookupColor(const Vec3& p) const {
   return v;
 }
 
+std::pair<float, float> GridVolume::valueRange() const {
+  if (d_.values.empty()) return {0.0f, 0.0f};
+  auto [lo, hi] = std::minmax_element(d_.values.begin(), d_.values.end());
+  return {*lo, *hi};
+}
+
 std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, int rz) const {
   // Each grid cell's trilinear values are bounded by its 8 corner values; the cell's
   // world box (its transformed corners) overlaps some majorant cells, each of which

@@ -1,8 +1,10 @@
 // Volumes: spatially varying data for heterogeneous media (Mitsuba 0.6's constvolume and
-// gridvolume), looked up in world space.
+// gridvolume; haze's vdbvolume is in io/vdb_io.h), looked up in world space.
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/color.h"
@@ -17,11 +19,15 @@ class Volume {
   virtual float lookupFloat(const Vec3& p) const = 0;  // the first channel
   virtual Color lookupColor(const Vec3& p) const = 0;  // a 1-channel volume is grey
   virtual float maxFloat() const = 0;                  // an upper bound of lookupFloat
+  // The smallest and largest stored value over all points and channels (for checks).
+  virtual std::pair<float, float> valueRange() const = 0;
   // World-space box outside which the volume is zero (constvolume: everywhere).
   virtual Bounds3 bounds() const = 0;
   // Upper bounds of lookupFloat over the cells of a rx x ry x rz grid over the world
   // box `box` (x fastest): for the majorant grid of a heterogeneous medium.
   virtual std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const = 0;
+  // Grid points across bounds() on each axis (1 for a constant): sizes the majorant grid.
+  virtual std::array<int, 3> resolution() const { return {1, 1, 1}; }
   virtual std::string describe() const = 0;
 };
 
@@ -31,6 +37,7 @@ class ConstVolume final : public Volume {
   float lookupFloat(const Vec3&) const override { return v_.r; }
   Color lookupColor(const Vec3&) const override { return v_; }
   float maxFloat() const override { return v_.r; }
+  std::pair<float, float> valueRange() const override { return {v_.minValue(), v_.maxValue()}; }
   Bounds3 bounds() const override;
   std::vector<float> cellMaxima(const Bounds3&, int rx, int ry, int rz) const override {
     return std::vector<float>(size_t(rx) * size_t(ry) * size_t(rz), v_.r);
@@ -57,8 +64,10 @@ class GridVolume final : public Volume {
   float lookupFloat(const Vec3& p) const override;
   Color lookupColor(const Vec3& p) const override;
   float maxFloat() const override { return max_; }
+  std::pair<float, float> valueRange() const override;
   Bounds3 bounds() const override { return worldBounds_; }
   std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const override;
+  std::array<int, 3> resolution() const override { return {d_.nx, d_.ny, d_.nz}; }
   std::string describe() const override;
   const GridData& data() const { return d_; }
 

@@ -1,4 +1,5 @@
-// `haze smoke OUT.vol`: simulates a rising smoke plume and writes its density grid.
+// `haze smoke OUT.vol|OUT.vdb`: simulates a rising smoke plume and writes its density
+// grid, as a Mitsuba .vol file or an OpenVDB float grid named "density".
 #include <fmt/format.h>
 
 #include <chrono>
@@ -6,6 +7,7 @@
 
 #include "app/commands/commands.h"
 #include "core/error.h"
+#include "io/vdb_io.h"
 #include "io/vol_io.h"
 #include "scene/smoke_sim.h"
 
@@ -14,8 +16,9 @@ namespace haze {
 int runSmoke(const SmokeArgs& args) {
   namespace fs = std::filesystem;
   fs::path out(args.output);
-  if (out.extension() != ".vol")
-    throw InputError(fmt::format("smoke: output '{}' must end in .vol", args.output));
+  const bool vdb = out.extension() == ".vdb";
+  if (out.extension() != ".vol" && !vdb)
+    throw InputError(fmt::format("smoke: output '{}' must end in .vol or .vdb", args.output));
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     throw InputError(
         fmt::format("smoke: directory '{}' does not exist", out.parent_path().string()));
@@ -30,7 +33,16 @@ int runSmoke(const SmokeArgs& args) {
   auto t0 = std::chrono::steady_clock::now();
   GridData d = simulateSmoke(s);
   fs::path tmp = out.parent_path() / fmt::format(".{}.tmp", out.filename().string());
-  writeVol(tmp.string(), d);
+  try {
+    if (vdb)
+      writeVdb(tmp.string(), d, "density");
+    else
+      writeVol(tmp.string(), d);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);  // no partial file is left behind
+    throw;
+  }
   fs::rename(tmp, out);
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   float mx = 0;

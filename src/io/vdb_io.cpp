@@ -1,0 +1,224 @@
+#include "io/vdb_io.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <nanovdb/util/OpenToNanoVDB.h>
+#include <nanovdb/util/SampleFromVoxels.h>
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Interpolation.h>
+
+namespace haze {
+
+namespace {
+
+void initOpenVdb() {
+  static std::once_flag once;
+  std::call_once(once, [] { openvdb::initialize(); });
+}
+
+// A float grid in index space: values sit at integer coordinates (i, j, k) and are
+// interpolated trilinearly between them; indexToWorld places index space in the world.
+class VdbVolume final : public Volume {
+ public:
+  VdbVolume(openvdb::FloatGrid::Ptr grid, const Transform& indexToWorld, VdbLookup lookup,
+            std::string source)
+      : grid_(std::move(grid)),
+        indexToWorld_(indexToWorld),
+        worldToIndex_(indexToWorld.inverse()),
+        lookup_(lookup),
+        source_(std::move(source)) {
+    // Every stored value (active or not) counts: the sampler reads them all.
+    bool any = false;
+    for (auto it = grid_->tree().cbeginValueAll(); it; ++it) {
+      float v = *it;
+      lo_ = any ? std::min(lo_, v) : v;
+      hi_ = any ? std::max(hi_, v) : v;
+      any = true;
+    }
+    if (!any) lo_ = hi_ = 0;
+    openvdb::CoordBBox b = grid_->evalActiveVoxelBoundingBox();
+    if (b.empty()) b = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
+    // A value reaches one voxel past its own position.
+    for (int a = 0; a < 3; ++a) {
+      indexLo_[a] = float(b.min()[a] - 1);
+      indexHi_[a] = float(b.max()[a] + 1);
+    }
+    for (int i = 0; i < 8; ++i)
+      worldBounds_.expand(indexToWorld_.point(Vec3((i & 1) ? indexHi_.x : indexLo_.x,
+                                                   (i & 2) ? indexHi_.y : indexLo_.y,
+                                                   (i & 4) ? indexHi_.z : indexLo_.z)));
+    if (lookup_ == VdbLookup::NanoVdb) {
+      nano_ = nanovdb::openToNanoVDB(*grid_);
+      nanoGrid_ = nano_.grid<float>();
+    }
+  }
+
+  float lookupFloat(const Vec3& p) const override {
+    Vec3 q = worldToIndex_.point(p);
+    if (!(q.x > indexLo_.x && q.y > indexLo_.y && q.z > indexLo_.z && q.x < indexHi_.x &&
+          q.y < indexHi_.y && q.z < indexHi_.z))
+      return 0.0f;
+    if (nanoGrid_) {
+      auto acc = nanoGrid_->getAccessor();
+      return nanovdb::createSampler<1>(acc)(nanovdb::Vec3f(q.x, q.y, q.z));
+    }
+    // An unregistered accessor: cheap to make, and private to this call.
+    openvdb::tree::ValueAccessor<const openvdb::FloatTree, false> acc(grid_->tree());
+    return openvdb::tools::BoxSampler::sample(acc, openvdb::Vec3R(q.x, q.y, q.z));
+  }
+  Color lookupColor(const Vec3& p) const override { return Color(lookupFloat(p)); }
+  float maxFloat() const override { return hi_; }
+  std::pair<float, float> valueRange() const override { return {lo_, hi_}; }
+  Bounds3 bounds() const override { return worldBounds_; }
+
+  std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const override {
+    // A value at index i bounds the lookups within one voxel of i; each stored value
+    // (voxel or tile) marks the majorant cells that its reach overlaps in the world.
+    std::vector<float> out(size_t(rx) * size_t(ry) * size_t(rz), 0.0f);
+    const Vec3 ext = box.hi - box.lo;
+    const int res[3] = {rx, ry, rz};
+    openvdb::CoordBBox cb;
+    for (auto it = grid_->tree().cbeginValueAll(); it; ++it) {
+      float v = *it;
+      if (v <= 0 || !it.getBoundingBox(cb)) continue;
+      Bounds3 wb;
+      for (int i = 0; i < 8; ++i) {
+        Vec3 c(float((i & 1) ? cb.max().x() + 1 : cb.min().x() - 1),
+               float((i & 2) ? cb.max().y() + 1 : cb.min().y() - 1),
+               float((i & 4) ? cb.max().z() + 1 : cb.min().z() - 1));
+        wb.expand(indexToWorld_.point(c));
+      }
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        float f0 = ext[a] > 0 ? (wb.lo[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+        float f1 = ext[a] > 0 ? (wb.hi[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+        lo[a] = std::clamp(int(std::floor(f0 - 1e-3f)), 0, res[a] - 1);
+        hi[a] = std::clamp(int(std::floor(f1 + 1e-3f)), 0, res[a] - 1);
+      }
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i) {
+            float& o = out[(size_t(k) * size_t(ry) + size_t(j)) * size_t(rx) + size_t(i)];
+            o = std::max(o, v);
+          }
+    }
+    return out;
+  }
+
+  std::array<int, 3> resolution() const override {
+    return {int(indexHi_.x - indexLo_.x) + 1, int(indexHi_.y - indexLo_.y) + 1,
+            int(indexHi_.z - indexLo_.z) + 1};
+  }
+  std::string describe() const override {
+    return fmt::format("vdbvolume '{}' grid '{}', {} active voxels, max {}", source_,
+                       grid_->getName(), grid_->activeVoxelCount(), hi_);
+  }
+
+ private:
+  openvdb::FloatGrid::Ptr grid_;
+  Transform indexToWorld_, worldToIndex_;
+  VdbLookup lookup_;
+  nanovdb::GridHandle<nanovdb::HostBuffer> nano_;
+  const nanovdb::NanoGrid<float>* nanoGrid_ = nullptr;
+  Vec3 indexLo_, indexHi_;
+  Bounds3 worldBounds_;
+  float lo_ = 0, hi_ = 0;
+  std::string source_;
+};
+
+// OpenVDB's affine maps use row vectors (world = index * M); haze's matrices act on
+// column vectors.
+Transform fromVdb(const openvdb::math::Mat4d& m) {
+  Matrix4 r;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r.m[i][j] = m(j, i);
+  return Transform(r);
+}
+
+}  // namespace
+
+std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::string& gridName,
+                                            const Transform& toWorld, const SourceLoc& at,
+                                            VdbLookup lookup) {
+  initOpenVdb();
+  openvdb::GridBase::Ptr base;
+  std::vector<std::string> names;
+  try {
+    openvdb::io::File file(path);
+    file.open(false);  // no delayed loading: the file is read now, errors and all
+    for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
+    if (std::find(names.begin(), names.end(), gridName) != names.end())
+      base = file.readGrid(gridName);
+    file.close();
+  } catch (const std::exception& e) {
+    throwInput(at, "cannot read OpenVDB file '{}': {}", path, e.what());
+  }
+  if (!base) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+    throwInput(at, "OpenVDB file '{}' has no grid named '{}' (its grids: {})", path, gridName,
+               list.empty() ? "none" : list);
+  }
+  auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+  if (!grid)
+    throwInput(at, "grid '{}' of OpenVDB file '{}' holds {} values; haze reads float grids",
+               gridName, path, base->valueType());
+  const auto& map = *grid->transform().baseMap();
+  if (!map.isLinear())
+    throwInput(at, "grid '{}' of OpenVDB file '{}' has a non-affine transform ({})", gridName,
+               path, map.type());
+  Transform indexToWorld = toWorld * fromVdb(map.getAffineMap()->getMat4());
+  if (!indexToWorld.isValid())
+    throwInput(at, "grid '{}' of OpenVDB file '{}' has a singular transform", gridName, path);
+  float bg = grid->background();
+  if (bg != 0.0f)
+    throwInput(at,
+               "grid '{}' of OpenVDB file '{}' has background {}; haze needs 0 (the volume is "
+               "zero outside the grid)",
+               gridName, path, bg);
+  for (auto it = grid->tree().cbeginValueAll(); it; ++it)
+    if (!std::isfinite(*it) || *it < 0) {
+      openvdb::CoordBBox cb;
+      it.getBoundingBox(cb);
+      throwInput(at, "grid '{}' of OpenVDB file '{}' has the value {} at voxel ({}, {}, {})",
+                 gridName, path, float(*it), cb.min().x(), cb.min().y(), cb.min().z());
+    }
+  return std::make_shared<VdbVolume>(grid, indexToWorld, lookup, path);
+}
+
+void writeVdb(const std::string& path, const GridData& d, const std::string& gridName) {
+  if (d.channels != 1) throw std::runtime_error("writeVdb: only one-channel grids");
+  initOpenVdb();
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  {
+    auto acc = grid->getAccessor();
+    for (int z = 0; z < d.nz; ++z)
+      for (int y = 0; y < d.ny; ++y)
+        for (int x = 0; x < d.nx; ++x) {
+          float v = d.values[(size_t(z) * size_t(d.ny) + size_t(y)) * size_t(d.nx) + size_t(x)];
+          if (v != 0.0f) acc.setValue(openvdb::Coord(x, y, z), v);
+        }
+  }
+  openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+  const int n[3] = {d.nx, d.ny, d.nz};
+  for (int a = 0; a < 3; ++a) {
+    double step = n[a] > 1 ? double(d.box.hi[a] - d.box.lo[a]) / double(n[a] - 1) : 1.0;
+    m(a, a) = step;
+    m(3, a) = d.box.lo[a];
+  }
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  grid->setName(gridName);
+  grid->setGridClass(openvdb::GRID_FOG_VOLUME);
+  try {
+    openvdb::io::File file(path);
+    file.write({grid});
+    file.close();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("cannot write OpenVDB file '{}': {}", path, e.what()));
+  }
+}
+
+}  // namespace haze
