@@ -1,10 +1,10 @@
 // OpenVDB volumes (issue 5): a grid written by the test reads back and looks up like the
 // same .vol grid, its majorant cells bound it, and bad .vdb files are one-line errors.
 #include <gtest/gtest.h>
+#include <openvdb/openvdb.h>
 
 #include <filesystem>
 #include <fstream>
-#include <openvdb/openvdb.h>
 
 #include "core/rng.h"
 #include "io/scene_loader.h"
@@ -52,7 +52,8 @@ TEST_F(VdbTest, WrittenGridLooksUpLikeTheVolGrid) {
     EXPECT_FLOAT_EQ(vdb->maxFloat(), vol.maxFloat());
     EXPECT_EQ(vdb->valueRange(), vol.valueRange());
     for (int i = 0; i < 3000; ++i) {
-      Vec3 local = d.box.lo + (d.box.hi - d.box.lo) * Vec3(rng.next1D(), rng.next1D(), rng.next1D());
+      Vec3 local =
+          d.box.lo + (d.box.hi - d.box.lo) * Vec3(rng.next1D(), rng.next1D(), rng.next1D());
       Vec3 p = placement().point(local);
       ASSERT_NEAR(vdb->lookupFloat(p), vol.lookupFloat(p), 2e-5f) << i;
       EXPECT_EQ(vdb->lookupColor(p).g, vdb->lookupFloat(p));
@@ -141,7 +142,8 @@ TEST_F(VdbTest, BadVdbFilesAreOneLineErrors) {
   struct Case {
     std::string file, needle;
   } cases[] = {
-      {writeGrid("other.vdb", floatGrid("smoke", 0, 1)), "no grid named 'density' (its grids: 'smoke')"},
+      {writeGrid("other.vdb", floatGrid("smoke", 0, 1)),
+       "no grid named 'density' (its grids: 'smoke')"},
       {writeGrid("vec.vdb", vec), "holds vec3s values"},
       {writeGrid("negative.vdb", floatGrid("density", 0, -0.5f)), "-0.5"},
       {writeGrid("nan.vdb", floatGrid("density", 0, std::nanf(""))), "nan"},
@@ -152,7 +154,8 @@ TEST_F(VdbTest, BadVdbFilesAreOneLineErrors) {
   };
   for (const Case& c : cases) {
     std::string sc = vdbScene(std::filesystem::path(c.file).filename().string());
-    expectError(sc, lineOf("filename"), {std::filesystem::path(c.file).filename().string(), c.needle});
+    expectError(sc, lineOf("filename"),
+                {std::filesystem::path(c.file).filename().string(), c.needle});
   }
 }
 

@@ -1,14 +1,14 @@
 #include "io/vdb_io.h"
 
 #include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
-#include <mutex>
 #include <nanovdb/util/OpenToNanoVDB.h>
 #include <nanovdb/util/SampleFromVoxels.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Interpolation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
 
 namespace haze {
 
@@ -77,9 +77,7 @@ class VdbVolume final : public Volume {
   std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const override {
     // A value at index i bounds the lookups within one voxel of i; each stored value
     // (voxel or tile) marks the majorant cells that its reach overlaps in the world.
-    std::vector<float> out(size_t(rx) * size_t(ry) * size_t(rz), 0.0f);
-    const Vec3 ext = box.hi - box.lo;
-    const int res[3] = {rx, ry, rz};
+    MajorantCells cells(box, rx, ry, rz);
     openvdb::CoordBBox cb;
     for (auto it = grid_->tree().cbeginValueAll(); it; ++it) {
       float v = *it;
@@ -91,21 +89,9 @@ class VdbVolume final : public Volume {
                float((i & 4) ? cb.max().z() + 1 : cb.min().z() - 1));
         wb.expand(indexToWorld_.point(c));
       }
-      int lo[3], hi[3];
-      for (int a = 0; a < 3; ++a) {
-        float f0 = ext[a] > 0 ? (wb.lo[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
-        float f1 = ext[a] > 0 ? (wb.hi[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
-        lo[a] = std::clamp(int(std::floor(f0 - 1e-3f)), 0, res[a] - 1);
-        hi[a] = std::clamp(int(std::floor(f1 + 1e-3f)), 0, res[a] - 1);
-      }
-      for (int k = lo[2]; k <= hi[2]; ++k)
-        for (int j = lo[1]; j <= hi[1]; ++j)
-          for (int i = lo[0]; i <= hi[0]; ++i) {
-            float& o = out[(size_t(k) * size_t(ry) + size_t(j)) * size_t(rx) + size_t(i)];
-            o = std::max(o, v);
-          }
+      cells.raise(wb, v);
     }
-    return out;
+    return std::move(cells.values);
   }
 
   std::array<int, 3> resolution() const override {
@@ -168,8 +154,8 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
                gridName, path, base->valueType());
   const auto& map = *grid->transform().baseMap();
   if (!map.isLinear())
-    throwInput(at, "grid '{}' of OpenVDB file '{}' has a non-affine transform ({})", gridName,
-               path, map.type());
+    throwInput(at, "grid '{}' of OpenVDB file '{}' has a non-affine transform ({})", gridName, path,
+               map.type());
   Transform indexToWorld = toWorld * fromVdb(map.getAffineMap()->getMat4());
   if (!indexToWorld.isValid())
     throwInput(at, "grid '{}' of OpenVDB file '{}' has a singular transform", gridName, path);

@@ -7,6 +7,27 @@
 
 namespace haze {
 
+MajorantCells::MajorantCells(const Bounds3& b, int rx, int ry, int rz)
+    : box(b), res{rx, ry, rz}, values(size_t(rx) * size_t(ry) * size_t(rz), 0.0f) {}
+
+void MajorantCells::raise(const Bounds3& wb, float m) {
+  const Vec3 ext = box.hi - box.lo;
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    float f0 = ext[a] > 0 ? (wb.lo[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+    float f1 = ext[a] > 0 ? (wb.hi[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
+    // A little slack against rounding at cell faces.
+    lo[a] = std::clamp(int(std::floor(f0 - 1e-3f)), 0, res[a] - 1);
+    hi[a] = std::clamp(int(std::floor(f1 + 1e-3f)), 0, res[a] - 1);
+  }
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        float& o = values[(size_t(k) * size_t(res[1]) + size_t(j)) * size_t(res[0]) + size_t(i)];
+        o = std::max(o, m);
+      }
+}
+
 Bounds3 ConstVolume::bounds() const {
   Bounds3 b;
   b.expand(Vec3(-kInfinity));
@@ -103,9 +124,7 @@ std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, in
   // Each grid cell's trilinear values are bounded by its 8 corner values; the cell's
   // world box (its transformed corners) overlaps some majorant cells, each of which
   // takes that bound. Conservative for any toWorld.
-  std::vector<float> out(size_t(rx) * size_t(ry) * size_t(rz), 0.0f);
-  const Vec3 ext = box.hi - box.lo;
-  const int res[3] = {rx, ry, rz};
+  MajorantCells cells(box, rx, ry, rz);
   const int n[3] = {d_.nx, d_.ny, d_.nz};
   Vec3 step;
   for (int a = 0; a < 3; ++a)
@@ -127,23 +146,9 @@ std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, in
           Vec3 local = d_.box.lo + Vec3(float(xi) * step.x, float(yi) * step.y, float(zi) * step.z);
           wb.expand(toWorld_.point(local));
         }
-        if (m <= 0) continue;
-        int lo[3], hi[3];
-        for (int a = 0; a < 3; ++a) {
-          float f0 = ext[a] > 0 ? (wb.lo[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
-          float f1 = ext[a] > 0 ? (wb.hi[a] - box.lo[a]) / ext[a] * float(res[a]) : 0.0f;
-          // A little slack against rounding at cell faces.
-          lo[a] = std::clamp(int(std::floor(f0 - 1e-3f)), 0, res[a] - 1);
-          hi[a] = std::clamp(int(std::floor(f1 + 1e-3f)), 0, res[a] - 1);
-        }
-        for (int k = lo[2]; k <= hi[2]; ++k)
-          for (int j = lo[1]; j <= hi[1]; ++j)
-            for (int i = lo[0]; i <= hi[0]; ++i) {
-              float& o = out[(size_t(k) * size_t(ry) + size_t(j)) * size_t(rx) + size_t(i)];
-              o = std::max(o, m);
-            }
+        if (m > 0) cells.raise(wb, m);
       }
-  return out;
+  return std::move(cells.values);
 }
 
 std::string GridVolume::describe() const {

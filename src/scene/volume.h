@@ -31,6 +31,16 @@ class Volume {
   virtual std::string describe() const = 0;
 };
 
+// The rx x ry x rz majorant cells over `box` (x fastest), built up by raise(): every
+// cell that the world box `wb` overlaps takes at least m.
+struct MajorantCells {
+  MajorantCells(const Bounds3& box, int rx, int ry, int rz);
+  void raise(const Bounds3& wb, float m);
+  Bounds3 box;
+  int res[3];
+  std::vector<float> values;
+};
+
 class ConstVolume final : public Volume {
  public:
   explicit ConstVolume(const Color& v) : v_(v) {}
