@@ -7,7 +7,7 @@ ifeq ($(CI),true)
 CMAKE_FLAGS += -DHAZE_WERROR=ON
 endif
 
-.PHONY: all setup build render test bench format clean
+.PHONY: all setup build render test bench format clean gallery
 
 all: build
 
@@ -29,6 +29,11 @@ test: build
 
 bench: build
 	./$(BUILD)/bench/haze_bench
+
+# The seed's scenes at equal time: docs/gallery/ and the table in docs/results.md (long:
+# about an hour on 2 cores; see bench/gallery.sh for its settings).
+gallery: build
+	bench/gallery.sh
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -12,7 +12,9 @@
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP (samples per pixel per
 # photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value"
-# arguments), THREADS, NO_VOLPATH (set: leave volpath out).
+# arguments), THREADS, NO_VOLPATH (set: leave volpath out), HAZE (the binary, default
+# build/haze). Besides the table, out/eq-NAME-SECONDS.tsv holds the same figures and the
+# image paths, for bench/gallery.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=$1
@@ -20,7 +22,7 @@ T=$2
 res=${3:-64}
 ref_spp=${REF_SPP:-16384}
 threads=${THREADS:-$(nproc)}
-haze=build/haze
+haze=${HAZE:-build/haze}
 mkdir -p out
 name=$(basename "$scene" .xml)
 key=$(sha1sum < "$scene" | cut -c1-12)
@@ -45,8 +47,10 @@ run() {  # label, then haze render arguments
   $haze render "$scene" -D res="$res" --time "$T" --threads "$threads" "$@" -o "$img" \
     --stats "$st" -q
   $haze diff "$img" "$refA" --json out/eq-diff.json > /dev/null
+  local photons
+  photons=$(json "$st" volumePhotons)
   echo "$label $(json "$st" passes) $(json "$st" render_seconds) $(json out/eq-diff.json rmse)" \
-    "$(json out/eq-diff.json relMSE) $(json "$st" volumePhotons)"
+    "$(json out/eq-diff.json relMSE) ${photons:--}"
 }
 # shellcheck disable=SC2086
 march=$(run march --integrator photonmapper -D spp="${MARCH_SPP:-4}" -P volumeEstimate=march \
@@ -57,6 +61,13 @@ beam=$(run beam --integrator photonmapper -D spp="${BEAM_SPP:-4}" -P volumeEstim
 vp=
 [ -z "${NO_VOLPATH:-}" ] && vp=$(run volpath --integrator volpath)
 marchRel=$(echo "$march" | cut -d' ' -f5)
+tsv=out/eq-$name-$T.tsv
+{
+  echo "reference $refA $ref_spp $floor $res"
+  for line in "$march" "$beam" ${vp:+"$vp"}; do
+    echo "$line out/eq-$name-$(echo "$line" | cut -d' ' -f1)-$T.pfm"
+  done
+} > "$tsv"
 echo
 echo "$name, $T s per estimator, ${res}x${res}, reference volpath $ref_spp spp (its own noise adds ~$floor to every relMSE), $threads threads"
 echo "march: ${MARCH_SPP:-4} spp per pass ${MARCH_PARAMS:-}; beam: ${BEAM_SPP:-4} spp per pass ${BEAM_PARAMS:-}"

@@ -1,4 +1,5 @@
-// haze: volumetric photon density estimation. `haze render`, `haze info`, `haze diff`.
+// haze: volumetric photon density estimation. `haze render`, `haze info`, `haze diff`,
+// `haze smoke`, `haze convert`.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -45,6 +46,15 @@ int main(int argc, char** argv) {
   diff->add_option("--mask", diffArgs.mask,
                    "image of the same size; only pixels with a channel > 0 count");
   diff->add_option("--json", diffArgs.jsonFile, "write the figures as JSON");
+  diff->add_option("--error-image", diffArgs.errorImage,
+                   "write a false-colour picture of each pixel's relative squared error (log "
+                   "scale, 1e-4 black to 1 white)");
+  ConvertArgs convertArgs;
+  auto* convert = app.add_subcommand("convert", "convert an image (e.g. .pfm or .exr to .png)");
+  convert->add_option("input", convertArgs.input, "image to read")->required();
+  convert->add_option("output", convertArgs.output, "image to write (.exr .pfm .hdr .png)")
+      ->required();
+  convert->add_option("--exposure", convertArgs.exposure, "scale by 2^EV first (default 0)");
 
   SmokeArgs smokeArgs;
   auto* smoke =
@@ -72,6 +82,7 @@ int main(int argc, char** argv) {
       return runRender(r);
     }
     if (*diff) return runDiff(diffArgs);
+    if (*convert) return runConvert(convertArgs);
     std::map<std::string, std::string> defs;
     for (const auto& d : infoDefines) addDefine(defs, d);
     return runInfo(infoScene, defs, infoIntegrator, infoParams);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "core/error.h"
@@ -76,6 +77,38 @@ ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, i
   d.relMse = sumRel / n;
   d.meanBias = sumDiff / n;
   return d;
+}
+
+Image errorImage(const Image& img, const Image& ref, double lo, double hi) {
+  checkPixelCount(img, "image");
+  checkPixelCount(ref, "reference");
+  if (img.width != ref.width || img.height != ref.height)
+    throw InputError(fmt::format("image is {}x{} but reference is {}x{}", img.width, img.height,
+                                 ref.width, ref.height));
+  // Stops of the ramp, evenly spaced in log10(relErr) between lo and hi.
+  static const Color kStops[] = {
+      {0.0f, 0.0f, 0.0f},   {0.05f, 0.03f, 0.35f}, {0.45f, 0.05f, 0.55f}, {0.85f, 0.15f, 0.25f},
+      {1.0f, 0.55f, 0.05f}, {1.0f, 0.95f, 0.3f},   {1.0f, 1.0f, 1.0f}};
+  constexpr int kLast = int(std::size(kStops)) - 1;
+  Image out;
+  out.width = ref.width;
+  out.height = ref.height;
+  out.pixels.resize(ref.pixels.size());
+  const double span = std::log10(hi) - std::log10(lo);
+  for (size_t i = 0; i < ref.pixels.size(); ++i) {
+    double e = 0;
+    for (int c = 0; c < 3; ++c) {
+      double diff = double(img.pixels[i][c]) - double(ref.pixels[i][c]);
+      e += diff * diff / (double(ref.pixels[i][c]) * double(ref.pixels[i][c]) + kRelMseEpsilon);
+    }
+    e /= 3;
+    double u = std::isfinite(e) ? (e > 0 ? (std::log10(e) - std::log10(lo)) / span : 0.0) : 1.0;
+    float f = float(std::clamp(u, 0.0, 1.0)) * float(kLast);
+    int k = std::min(int(f), kLast - 1);
+    float t = f - float(k);
+    out.pixels[i] = kStops[k] * (1 - t) + kStops[k + 1] * t;
+  }
+  return out;
 }
 
 }  // namespace haze

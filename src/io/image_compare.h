@@ -34,4 +34,9 @@ struct ImageDiff {
 // and ref (or mask) differ, or an image's pixel count does not match its width x height.
 ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, int worstCount = 5);
 
+// A false-colour picture of each pixel's relErr (as in WorstPixel) on a log scale: black
+// below `lo`, then dark blue, purple, red, orange and yellow, to white at `hi` and above
+// (and for non-finite pixels). Same size as ref.
+Image errorImage(const Image& img, const Image& ref, double lo = 1e-4, double hi = 1.0);
+
 }  // namespace haze

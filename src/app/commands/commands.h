@@ -25,9 +25,16 @@ struct RenderArgs {
 
 struct DiffArgs {
   std::string image, reference;
-  std::string mask;      // empty: every pixel counts
-  std::string jsonFile;  // empty: no JSON
+  std::string mask;        // empty: every pixel counts
+  std::string jsonFile;    // empty: no JSON
+  std::string errorImage;  // empty: none; else a false-colour relative-error picture
 };
+
+struct ConvertArgs {
+  std::string input, output;
+  float exposure = 0;  // stops: the image is scaled by 2^exposure
+};
+int runConvert(const ConvertArgs& args);
 
 int runRender(const RenderArgs& args);
 

@@ -36,9 +36,11 @@ int runDiff(const DiffArgs& args) {
       throw InputError(fmt::format("JSON file '{}': directory '{}' does not exist", args.jsonFile,
                                    dir.string()));
   }
+  if (!args.errorImage.empty()) checkOutputPath(args.errorImage);
   Image img = readImage(args.image);
   Image ref = readImage(args.reference);
   checkSize(img, args.image, "image", ref, args.reference);
+  if (!args.errorImage.empty()) writeImage(args.errorImage, errorImage(img, ref));
   Image mask;
   if (!args.mask.empty()) {
     mask = readImage(args.mask);
@@ -79,6 +81,17 @@ int runDiff(const DiffArgs& args) {
     js << (d.worst.empty() ? "]\n}\n" : "\n  ]\n}\n");
     if (!js.flush()) throw InputError(fmt::format("cannot write JSON file '{}'", args.jsonFile));
   }
+  return 0;
+}
+
+int runConvert(const ConvertArgs& args) {
+  if (!std::isfinite(args.exposure) || std::abs(args.exposure) > 64)
+    throw InputError("convert: --exposure must be a finite number of stops in [-64, 64]");
+  checkOutputPath(args.output);
+  Image img = readImage(args.input);
+  const float scale = std::exp2(args.exposure);
+  for (Color& c : img.pixels) c = c * scale;
+  writeImage(args.output, img);
   return 0;
 }
 
