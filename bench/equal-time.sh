@@ -12,7 +12,8 @@
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP (samples per pixel per
 # photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS (extra "-P name=value"
-# arguments), THREADS, NO_VOLPATH (set: leave volpath out), HAZE (the binary, default
+# arguments), THREADS, NO_VOLPATH (set: leave volpath out), REF_ONLY (set: only make
+# sure the references exist), HAZE (the binary, default
 # build/haze). Besides the table, out/eq-NAME-SECONDS.tsv holds the same figures and the
 # image paths, for bench/gallery.sh.
 set -euo pipefail
@@ -36,6 +37,7 @@ for r in "$refA" "$refB"; do
       --threads "$threads" -o "$r" -q
   fi
 done
+[ -n "${REF_ONLY:-}" ] && exit 0
 json() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | cut -d' ' -f2; }
 $haze diff "$refB" "$refA" --json out/eq-refnoise.json > /dev/null
 floor=$(awk -v r="$(json out/eq-refnoise.json relMSE)" 'BEGIN { printf "%.6f", r / 2 }')

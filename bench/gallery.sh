@@ -38,6 +38,13 @@ if [ $# -gt 0 ]; then
 fi
 
 mkdir -p docs/gallery out
+# The references first (they take samples, not seconds, so a loaded machine only slows
+# them down); then the timed runs, one after another.
+if [ -z "$page_only" ]; then
+  for s in "${SCENES[@]}"; do
+    REF_ONLY=1 bench/equal-time.sh "scenes/${s%%|*}.xml" "$T" "$res"
+  done
+fi
 for s in "${SCENES[@]}"; do
   name=${s%%|*}
   if [ -z "$page_only" ]; then
