@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs haze's build dependencies from Debian packages. Idempotent: when every
 # package is present it only checks (dpkg-query) and returns at once.
+#   scripts/setup.sh             the build and test dependencies
+#   scripts/setup.sh --chromium  only Debian's chromium (for tests/gallery_page_test.sh)
 set -euo pipefail
 PKGS=(cmake ninja-build g++ pkg-config
       libembree-dev libtbb-dev libopenimageio-dev libpugixml-dev
       libcli11-dev libfmt-dev libtinyobjloader-dev libopenvdb-dev libnanovdb-dev libboost-dev
       libgtest-dev libbenchmark-dev)
+if [ "${1:-}" = --chromium ]; then PKGS=(chromium); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

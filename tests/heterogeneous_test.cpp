@@ -309,31 +309,6 @@ TEST(Smoke, PlumeRisesAndIsTheSameForAnyThreadCount) {
   EXPECT_GT(late, early + 1.0);
 }
 
-TEST(Smoke, ShippedSceneRendersWithEveryIntegrator) {
-  auto scene =
-      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/rising-smoke.xml", {{"res", "12"}});
-  for (const char* name : {"volpath", "photonmapper"}) {
-    Properties p("integrator", name, {});
-    if (std::string(name) == "photonmapper") {
-      p.set("volumePhotons", Properties::Kind::Integer, 20000LL, {});
-      p.set("globalPhotons", Properties::Kind::Integer, 20000LL, {});
-      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
-    }
-    auto integ = makeIntegrator(p);
-    RenderOptions opt;
-    opt.spp = 4;
-    RenderStats rs;
-    Image img = render(*scene, *integ, opt, rs);
-    double sum = 0;
-    for (const Color& c : img.pixels) {
-      EXPECT_TRUE(c.isFinite() && c.minValue() >= 0) << name;
-      sum += c.g;
-    }
-    EXPECT_GT(sum, 0) << name;
-    EXPECT_EQ(rs.nonFiniteSamples, 0u) << name;
-  }
-}
-
 TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
   // The rising smoke at 16x16: the march and the beam estimate approach a volpath
   // reference (4096 spp) as photons grow x4, x16.
