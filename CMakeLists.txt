@@ -14,6 +14,24 @@ add_compile_options(-Wall -Wextra)
 if(HAZE_WERROR)
   add_compile_options(-Werror)
 endif()
+# e.g. -DHAZE_SANITIZE=address,undefined (make test SANITIZE=...): every target is built
+# with those sanitizers; undefined behaviour stops the program.
+set(HAZE_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
+if(HAZE_SANITIZE)
+  add_compile_options(-fsanitize=${HAZE_SANITIZE} -fno-omit-frame-pointer -g)
+  if(HAZE_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${HAZE_SANITIZE})
+endif()
+# -DHAZE_FUZZ=ON (clang; `make fuzz`): everything instrumented for libFuzzer with ASan and
+# UBSan, and only the fuzz targets built.
+option(HAZE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(HAZE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
@@ -51,8 +69,12 @@ target_include_directories(hazelib PRIVATE ${OPENVDB_INCLUDE_DIR} ${NANOVDB_INCL
 add_executable(haze src/app/main.cpp)
 target_link_libraries(haze PRIVATE hazelib)
 
-enable_testing()
-add_subdirectory(tests)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
+if(HAZE_FUZZ)
+  add_subdirectory(fuzz)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
 endif()

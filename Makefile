@@ -6,8 +6,18 @@ CMAKE_FLAGS ?=
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DHAZE_WERROR=ON
 endif
+# `make test SANITIZE=address,undefined`: the test suite under ASan and UBSan, in a build
+# directory of its own.
+SANITIZE ?=
+ifneq ($(SANITIZE),)
+comma := ,
+BUILD := build-san-$(subst $(comma),-,$(SANITIZE))
+CMAKE_FLAGS += -DHAZE_SANITIZE=$(SANITIZE)
+export ASAN_OPTIONS ?= detect_leaks=1:abort_on_error=0
+export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
+endif
 
-.PHONY: all setup build render test bench format clean gallery
+.PHONY: all setup build render test bench format clean gallery fuzz
 
 all: build
 
@@ -40,3 +50,13 @@ format:
 
 clean:
 	rm -rf $(BUILD)
+
+# `make fuzz SECONDS=N`: each libFuzzer target for N seconds (default 60), from the seed
+# corpus fuzz/seeds/ and the shipped scenes; findings land in out/fuzz/.
+FUZZ_BUILD ?= build-fuzz
+SECONDS ?= 60
+fuzz: setup
+	@test -f $(FUZZ_BUILD)/CMakeCache.txt || CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) \
+	  $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAZE_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	bash fuzz/run.sh $(FUZZ_BUILD) $(SECONDS)

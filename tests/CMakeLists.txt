@@ -1,5 +1,6 @@
 file(GLOB HAZE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(haze_tests ${HAZE_TEST_SOURCES})
+add_executable(haze_tests ${HAZE_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/fuzz/harness.cpp)
+target_include_directories(haze_tests PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 target_link_libraries(haze_tests PRIVATE hazelib GTest::gtest GTest::gtest_main)
 target_compile_definitions(haze_tests PRIVATE
   HAZE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HAZE_BINARY="$<TARGET_FILE:haze>")

@@ -42,8 +42,8 @@ TEST_P(ShippedScene, LoadsWithHazeInfo) {
 }
 
 TEST_P(ShippedScene, RendersTinyWithEveryIntegrator) {
-  auto scene = loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/" + GetParam() + ".xml",
-                         {{"res", "12"}});
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/" + GetParam() + ".xml", {{"res", "12"}});
   for (const char* estimator : {"", "march", "beam"}) {
     std::string what = *estimator ? std::string("photonmapper ") + estimator : "volpath";
     Properties p("integrator", *estimator ? "photonmapper" : "volpath", {});

@@ -1,0 +1,2 @@
+<scene version="0.6.0"><integrator type="photonmapper"><integer name="volumePhotons" value="$res"/></integrator><emitter type="spot"><rgb name="intensity" value="5"/><float name="cutoffAngle" value="30"/></emitter><emitter type="constant"/><emitter type="point"><point name="position" x="1" y="2" z="3"/></emitter>
+<sensor type="perspective"><float name="fov" value="45"/><film type="hdrfilm"><integer name="width" value="$res"/><integer name="height" value="$res"/></film><sampler type="independent"><integer name="sampleCount" value="$spp"/></sampler></sensor></scene>

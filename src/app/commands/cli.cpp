@@ -1,0 +1,120 @@
+// The `haze` command line: its options (CLI11) and the dispatch to the commands. Split
+// from main() so that the parser can be fuzzed without running a command.
+#include "app/commands/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/commands/commands.h"
+#include "core/error.h"
+
+namespace haze {
+
+struct CommandLine::Impl {
+  CLI::App app{"haze: a renderer for participating media by photon density estimation"};
+  RenderArgs r;
+  std::vector<std::string> defines, infoDefines, infoParams;
+  std::string infoScene, infoIntegrator;
+  DiffArgs diffArgs;
+  ConvertArgs convertArgs;
+  SmokeArgs smokeArgs;
+  CLI::App *render = nullptr, *info = nullptr, *diff = nullptr, *convert = nullptr,
+           *smoke = nullptr;
+  Impl();
+};
+
+CommandLine::Impl::Impl() {
+  app.require_subcommand(1);
+
+  render = app.add_subcommand("render", "render a scene to an image");
+  render->add_option("scene", r.scene, "scene file (Mitsuba 0.6 XML)")->required();
+  render->add_option("-o,--output", r.outputs, "output image (.exr .pfm .hdr .png); repeatable")
+      ->required();
+  render->add_option("--spp", r.spp, "samples per pixel (overrides the sampler's sampleCount)");
+  render->add_option("--time", r.time, "render in passes for this many seconds");
+  render->add_option("--threads", r.threads, "worker threads (default: all cores)");
+  render->add_option("--seed", r.seed, "random seed");
+  render->add_option("--integrator", r.integrator, "replace the scene's integrator");
+  render->add_option("-D", defines, "define $name for the scene file (name=value)");
+  render->add_option("-P,--param", r.params,
+                     "set an integrator parameter (name=value), replacing the scene's");
+  render->add_option("--stats", r.statsFile, "write the summary as JSON");
+  render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
+
+  info = app.add_subcommand("info", "print what a scene file loads");
+  info->add_option("scene", infoScene, "scene file")->required();
+  info->add_option("-D", infoDefines, "define $name (name=value)");
+  info->add_option("--integrator", infoIntegrator, "replace the scene's integrator");
+  info->add_option("-P,--param", infoParams, "set an integrator parameter (name=value)");
+
+  diff = app.add_subcommand("diff", "compare an image with a reference (RMSE, relMSE, bias)");
+  diff->add_option("image", diffArgs.image, "image to judge")->required();
+  diff->add_option("reference", diffArgs.reference, "reference image of the same size")->required();
+  diff->add_option("--mask", diffArgs.mask,
+                   "image of the same size; only pixels with a channel > 0 count");
+  diff->add_option("--json", diffArgs.jsonFile, "write the figures as JSON");
+  diff->add_option("--error-image", diffArgs.errorImage,
+                   "write a false-colour picture of each pixel's relative squared error (log "
+                   "scale, 1e-4 black to 1 white)");
+  convert = app.add_subcommand("convert", "convert an image (e.g. .pfm or .exr to .png)");
+  convert->add_option("input", convertArgs.input, "image to read")->required();
+  convert->add_option("output", convertArgs.output, "image to write (.exr .pfm .hdr .png)")
+      ->required();
+  convert->add_option("--exposure", convertArgs.exposure, "scale by 2^EV first (default 0)");
+
+  smoke = app.add_subcommand("smoke", "simulate a rising smoke plume into a .vol or .vdb grid");
+  smoke->add_option("output", smokeArgs.output, "output .vol or .vdb file")->required();
+  smoke->add_option("--res", smokeArgs.resolution, "cells across (8..256; default 48)");
+  smoke->add_option("--steps", smokeArgs.steps, "simulation steps (default 110)");
+  smoke->add_option("--seed", smokeArgs.seed, "the source's swirl");
+
+}
+
+CommandLine::CommandLine() : impl_(std::make_unique<Impl>()) {}
+CommandLine::~CommandLine() = default;
+
+std::optional<int> CommandLine::parse(int argc, const char* const* argv) {
+  CLI::App& app = impl_->app;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "haze: %s\n", e.what());
+    return 2;
+  }
+  return std::nullopt;
+}
+
+int CommandLine::run() {
+  Impl& c = *impl_;
+  try {
+    if (*c.smoke) return runSmoke(c.smokeArgs);
+    if (*c.render) {
+      for (const auto& d : c.defines) addDefine(c.r.defines, d);
+      return runRender(c.r);
+    }
+    if (*c.diff) return runDiff(c.diffArgs);
+    if (*c.convert) return runConvert(c.convertArgs);
+    std::map<std::string, std::string> defs;
+    for (const auto& d : c.infoDefines) addDefine(defs, d);
+    return runInfo(c.infoScene, defs, c.infoIntegrator, c.infoParams);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "haze: internal error: %s\n", e.what());
+    return 1;
+  }
+}
+
+std::string CommandLine::commandName() const {
+  for (const CLI::App* s : {impl_->render, impl_->info, impl_->diff, impl_->convert, impl_->smoke})
+    if (*s) return s->get_name();
+  return "";
+}
+
+}  // namespace haze
