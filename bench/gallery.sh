@@ -161,7 +161,9 @@ HEAD
       awk -v l="$label" -v n="$passes" -v s="$secs" -v r="$rel" -v m="$marchRel" \
         'BEGIN { printf "<tr><td>%s</td><td>%.1f</td><td>%d</td><td>%.6f</td><td>%.2f</td></tr>\n", l, s, n, r, m / r }'
     done
-    echo "</table></div></div>"
+    read -r _ _ refspp floor _ <<< "$(head -1 "$tsv")"
+    echo "</table><p>The reference's own noise (half the relMSE between two independent"
+    echo "$refspp-spp references) is $floor: every relMSE above contains it$(awk -v f="$floor" -v m="$marchRel" 'BEGIN { if (f > m / 2) print "; here it is a large part of them, so the error images show mostly the reference'"'"'s noise" }').</p></div></div>"
     echo "<div class=\"row\">"
     echo "<figure><img class=\"px\" src=\"$name-reference.png\" alt=\"$name reference\"><figcaption>reference</figcaption></figure>"
     for label in $(tail -n +2 "$tsv" | cut -d' ' -f1); do
