@@ -1,7 +1,7 @@
 // libFuzzer target: see fuzz/harness.h (haze::fuzz::commandLine).
-#include "harness.h"
-
 #include <cstdio>
+
+#include "harness.h"
 
 // CLI11 prints help to stdout: keep the fuzzer's output readable.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

@@ -1,6 +1,7 @@
 // The integrator interface the render loop drives, and the factory that builds one
 // from the scene file's <integrator> parameters.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,6 +34,17 @@ class Integrator {
   virtual std::vector<std::pair<std::string, std::string>> parameters() const = 0;
   // Extra figures for the summary (name, value).
   virtual std::vector<std::pair<std::string, double>> statistics() const { return {}; }
+  // An upper estimate of the memory, in bytes, that the integrator's per-pass data for
+  // this scene will take (photon maps and query structures), for --max-memory.
+  virtual uint64_t memoryEstimate(const Scene& scene) const {
+    (void)scene;
+    return 0;
+  }
+  // A flag that SIGINT sets: long work inside a pass (photon tracing) stops early.
+  void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
+
+ protected:
+  const std::atomic<bool>* interrupt_ = nullptr;
 };
 
 // Builds the integrator named by props.pluginType(); unknown names or parameters throw

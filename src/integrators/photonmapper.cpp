@@ -78,6 +78,7 @@ std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics()
       {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
       {"bytesPerPhoton", double(sizeof(Photon))},
       {"kdTreeBytesPerPhoton", 16.0},
+      {"photonPathsCut", double(pathsCut_)},
       {"photonTraceSeconds", traceSeconds_},
       {"kdBuildSeconds", buildSeconds_},
       {"stepSize", step_},
@@ -88,6 +89,18 @@ std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics()
 
 int PhotonMapperIntegrator::samplesPerPass(const Scene&, int spp) const { return spp; }
 
+uint64_t PhotonMapperIntegrator::memoryEstimate(const Scene& scene) const {
+  const uint64_t volume = scene.media.empty() ? 0 : wanted_[kVolumeMap];
+  const uint64_t photons = wanted_[kGlobalMap] + wanted_[kCausticMap] + volume;
+  // Each photon: 32 bytes in its map (reserved up front), up to 32 more in the batch of
+  // paths being merged, and the kd-tree's 16-byte node copy.
+  uint64_t bytes = photons * (2 * sizeof(Photon) + 16);
+  // The beam estimate: a radius (4) and the BVH over the volume photons (about 31
+  // bytes per photon measured; 48 allowed) plus the centres it is built from (16).
+  if (beam_) bytes += volume * (4 + 48 + 16);
+  return bytes;
+}
+
 void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t seed) {
   PhotonTracerSettings s;
   s.wanted = wanted_;
@@ -96,7 +109,14 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   s.skipDirectVolume = sampledDirect_;
   s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
   if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
+  s.interrupt = interrupt_;
+  // The last pass's photons and beams go first: they would double the peak memory.
+  photons_ = PhotonTracingResult();
+  beams_.reset();
+  radii_ = {};
   photons_ = tracePhotons(scene, s);
+  pathsCut_ += photons_.guardHits;
+  if (photons_.interrupted) return;  // the render loop drops this pass
   emitted_ += photons_.emittedPaths;
   traceSeconds_ += photons_.traceSeconds;
   buildSeconds_ += photons_.buildSeconds;

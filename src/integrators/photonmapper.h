@@ -21,6 +21,7 @@ class PhotonMapperIntegrator final : public Integrator {
   std::string name() const override { return "photonmapper"; }
   std::vector<std::pair<std::string, std::string>> parameters() const override;
   std::vector<std::pair<std::string, double>> statistics() const override;
+  uint64_t memoryEstimate(const Scene& scene) const override;
 
   // The photon maps of the current pass (tests read them).
   const PhotonTracingResult& photons() const { return photons_; }
@@ -58,7 +59,7 @@ class PhotonMapperIntegrator final : public Integrator {
   std::unique_ptr<BeamQuery> beams_;
   double beamBuildSeconds_ = 0;
   // Totals over passes.
-  uint64_t emitted_ = 0;
+  uint64_t emitted_ = 0, pathsCut_ = 0;
   double traceSeconds_ = 0, buildSeconds_ = 0;
 };
 

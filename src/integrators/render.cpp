@@ -22,6 +22,11 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   int maxPasses = targetSpp > 0 ? std::max(1, (targetSpp + perPass - 1) / perPass) : 1 << 30;
 
   std::vector<double> sum(size_t(w) * size_t(h) * 3, 0.0);
+  // A pass adds into its own buffer, which joins `sum` only if the pass was not
+  // interrupted: the image is always that of whole passes.
+  std::vector<double> passSum(sum.size(), 0.0);
+  integrator.setInterrupt(opt.interrupt);
+  auto interrupted = [&] { return opt.interrupt && opt.interrupt->load(); };
   std::atomic<uint64_t> nonFinite{0};
   auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -29,7 +34,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   int pass = 0;
   for (; pass < maxPasses; ++pass) {
     if (pass > 0) {
-      if (opt.interrupt && opt.interrupt->load()) {
+      if (interrupted()) {
         stats.interrupted = true;
         break;
       }
@@ -38,8 +43,18 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       if (timed && t + perPassTime > opt.timeLimit) break;
     }
     integrator.beginPass(scene, pass, opt.seed);
+    if (interrupted()) {  // during the pass's photon tracing
+      stats.interrupted = true;
+      break;
+    }
     const int firstSample = pass * perPass;
+    std::fill(passSum.begin(), passSum.end(), 0.0);
+    std::atomic<bool> skipped{false};
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 8, 0, w, 8), [&](const auto& r) {
+      if (interrupted()) {
+        skipped = true;
+        return;
+      }
       for (int y = r.rows().begin(); y < r.rows().end(); ++y)
         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
           size_t pix = size_t(y) * size_t(w) + size_t(x);
@@ -55,9 +70,14 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
             }
             for (int c = 0; c < 3; ++c) acc[c] += L[c];
           }
-          for (int c = 0; c < 3; ++c) sum[3 * pix + size_t(c)] += acc[c];
+          for (int c = 0; c < 3; ++c) passSum[3 * pix + size_t(c)] = acc[c];
         }
     });
+    if (skipped) {  // some tiles were left out: drop the pass
+      stats.interrupted = true;
+      break;
+    }
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += passSum[i];
     if (tty) {
       double t = elapsed();
       int done = pass + 1;

@@ -39,7 +39,9 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
   Vec3 prevP = ray.o;
   const float selectPdf = scene.lights.empty() ? 0.0f : 1.0f / float(scene.lights.size());
 
-  for (int guard = 0; guard < 100000; ++guard) {
+  constexpr int kMaxVertices = 100000;  // a cap against endless paths, counted if reached
+  int guard = 0;
+  for (; guard < kMaxVertices; ++guard) {
     SurfaceHit hit;
     bool found = scene.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;
@@ -112,7 +114,12 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
     }
     if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;
   }
+  if (guard == kMaxVertices) pathsCut_.fetch_add(1, std::memory_order_relaxed);
   return L;
+}
+
+std::vector<std::pair<std::string, double>> VolPathIntegrator::statistics() const {
+  return {{"pathsCut", double(pathsCut_.load())}};
 }
 
 }  // namespace haze

@@ -2,6 +2,8 @@
 // sampling (power heuristic) at surface and medium vertices: the reference every
 // photon-density estimate in haze is measured against.
 #pragma once
+#include <atomic>
+
 #include "integrators/integrator.h"
 
 namespace haze {
@@ -12,6 +14,8 @@ class VolPathIntegrator final : public Integrator {
   Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
   std::string name() const override { return "volpath"; }
   std::vector<std::pair<std::string, std::string>> parameters() const override;
+  // pathsCut: paths stopped at the 100000-vertex cap (never, with roulette).
+  std::vector<std::pair<std::string, double>> statistics() const override;
 
  private:
   // Direct light at a medium or surface vertex by light sampling, MIS-weighted against
@@ -20,6 +24,7 @@ class VolPathIntegrator final : public Integrator {
                      const SurfaceHit* hit, const Frame* frame, Rng& rng) const;
   int maxDepth_, rrDepth_;
   bool hideEmitters_;
+  mutable std::atomic<uint64_t> pathsCut_{0};
 };
 
 }  // namespace haze

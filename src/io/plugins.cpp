@@ -425,8 +425,17 @@ void Builder::addToScene(const std::shared_ptr<Object>& o) {
     size_t index = scene_.shapes.size();
     scene_.shapes.push_back(std::move(*o->shape));
     o->shape.reset();
-    if (o->shapeEmitter)
+    if (o->shapeEmitter) {
+      // Light sampling divides by the area: an emitter of zero area would give NaNs.
+      scene_.shapes[index].finalize();  // computes the area (Scene::finalize does it again)
+      const float area = scene_.shapes[index].area();
+      if (!(area > 0) || !std::isfinite(area))
+        throwInput(o->shapeEmitter->loc,
+                   "<emitter type=\"area\"> on a shape of surface area {} (every triangle "
+                   "degenerate?): an area light needs a positive, finite area",
+                   area);
       slots_.push_back({nullptr, index, o->shapeEmitter->radiance, o->shapeEmitter->id});
+    }
   } else if (e == "emitter") {
     if (o->areaEmitter) throwInput(o->loc, "area emitters must be nested in a shape");
     if (o->type == "constant") {

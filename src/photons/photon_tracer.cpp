@@ -66,7 +66,10 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   int depth = 0;            // scattering events so far (null boundaries do not count)
   bool allSpecular = true;  // every event so far was a specular one
 
-  for (int guard = 0; guard < (1 << 16); ++guard) {
+  constexpr int kMaxEvents = 1 << 16;  // a cap against endless paths, counted if reached
+  out.guardHit = false;
+  int guard = 0;
+  for (; guard < kMaxEvents; ++guard) {
     SurfaceHit hit;
     bool found = scene_.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;
@@ -141,6 +144,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       beta = beta / q;
     }
   }
+  if (guard == kMaxEvents) out.guardHit = true;
 }
 
 PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings& settings) {
@@ -152,7 +156,10 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
   for (uint64_t w : settings.wanted) totalWanted += w;
   std::array<std::vector<Photon>, kMapKinds> collected;
   std::array<bool, kMapKinds> done{};
-  for (int m = 0; m < kMapKinds; ++m) done[m] = settings.wanted[m] == 0;
+  for (int m = 0; m < kMapKinds; ++m) {
+    done[m] = settings.wanted[m] == 0;
+    collected[m].reserve(settings.wanted[m]);  // what the memory estimate counts on
+  }
   const uint64_t maxPaths = settings.maxPaths
                                 ? settings.maxPaths
                                 : std::max<uint64_t>(uint64_t(1) << 20, 16 * totalWanted);
@@ -181,17 +188,25 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
     struct ChunkOut {
       std::array<std::vector<Photon>, kMapKinds> photons;
       std::array<std::vector<uint32_t>, kMapKinds> pathEnd;  // photons after each path
+      uint64_t guardHits = 0;
     };
     std::vector<ChunkOut> outs(nChunks);
     const uint64_t base = next;
+    // Paths store photons only for the maps still filling: the others would drop them.
+    // (Storing draws no random numbers, so the paths, and the maps, are unchanged.)
+    PhotonTracerSettings round = settings;
+    for (int m = 0; m < kMapKinds; ++m)
+      if (done[m]) round.wanted[m] = 0;
     tbb::parallel_for(uint64_t(0), nChunks, [&](uint64_t c) {
+      if (settings.interrupt && settings.interrupt->load()) return;
       ChunkOut& o = outs[c];
       uint64_t first = base + c * chunk, last = std::min(base + nPaths, first + chunk);
       PhotonPathOutput path;
       for (int m = 0; m < kMapKinds; ++m) o.pathEnd[m].reserve(last - first);
       for (uint64_t i = first; i < last; ++i) {
         for (auto& v : path.photons) v.clear();
-        emitter.tracePath(settings, i, path);
+        emitter.tracePath(round, i, path);
+        o.guardHits += path.guardHit;
         for (int m = 0; m < kMapKinds; ++m) {
           o.photons[m].insert(o.photons[m].end(), path.photons[m].begin(), path.photons[m].end());
           o.pathEnd[m].push_back(uint32_t(o.photons[m].size()));
@@ -218,9 +233,14 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
         collected[m].insert(collected[m].end(), ph.begin(), ph.begin() + ptrdiff_t(take));
         result.paths[m] = first + paths;
       }
+      result.guardHits += outs[c].guardHits;
       outs[c] = ChunkOut();
     }
     next = base + nPaths;
+    if (settings.interrupt && settings.interrupt->load()) {
+      result.interrupted = true;
+      break;
+    }
     // Give up on maps that cannot fill within the cap: empty after 2^16 paths while
     // the others are full, or projected to need more paths than the cap.
     for (int m = 0; m < kMapKinds; ++m) {

@@ -2,6 +2,7 @@
 // surfaces and media, stored into the global (surface), caustic and volume maps.
 #pragma once
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -26,6 +27,9 @@ struct PhotonTracerSettings {
   // Tracing gives up on maps that are not full after this many paths (0: a default of
   // 16 paths per wanted photon, at least 2^20).
   uint64_t maxPaths = 0;
+  // Set (by SIGINT): tracing stops after the current batch of paths and the result is
+  // marked interrupted (its maps are incomplete: the caller drops the pass).
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct PhotonTracingResult {
@@ -36,7 +40,9 @@ struct PhotonTracingResult {
   std::array<bool, kMapKinds> full{false, false, false};
   uint64_t emittedPaths = 0;  // paths traced in all
   double traceSeconds = 0, buildSeconds = 0;
-  bool capped = false;  // stopped at maxPaths with some map not full
+  bool capped = false;       // stopped at maxPaths with some map not full
+  bool interrupted = false;  // settings.interrupt was set: the maps are incomplete
+  uint64_t guardHits = 0;    // paths cut at the 2^16-event cap (never, in sane scenes)
 };
 
 // Traces until every wanted map holds at least its count, or settings.maxPaths paths,
@@ -47,6 +53,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
 // One photon path; appends to the three per-map lists. Exposed for tests.
 struct PhotonPathOutput {
   std::array<std::vector<Photon>, kMapKinds> photons;
+  bool guardHit = false;  // the path was cut at the event cap
 };
 class PhotonEmitter {
  public:

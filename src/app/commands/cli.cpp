@@ -40,6 +40,9 @@ CommandLine::Impl::Impl() {
   render->add_option("-P,--param", r.params,
                      "set an integrator parameter (name=value), replacing the scene's");
   render->add_option("--stats", r.statsFile, "write the summary as JSON");
+  render->add_option("--max-memory", r.maxMemory,
+                     "refuse renders estimated to need more (e.g. 4G, 512M; default: the "
+                     "available memory less a margin)");
   render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
 
   info = app.add_subcommand("info", "print what a scene file loads");
@@ -68,7 +71,6 @@ CommandLine::Impl::Impl() {
   smoke->add_option("--res", smokeArgs.resolution, "cells across (8..256; default 48)");
   smoke->add_option("--steps", smokeArgs.steps, "simulation steps (default 110)");
   smoke->add_option("--seed", smokeArgs.seed, "the source's swirl");
-
 }
 
 CommandLine::CommandLine() : impl_(std::make_unique<Impl>()) {}

@@ -20,6 +20,7 @@ struct RenderArgs {
   std::map<std::string, std::string> defines;
   std::vector<std::string> params;  // integrator parameters, name=value
   std::string statsFile;
+  std::string maxMemory;  // empty: available memory less a margin
   bool quiet = false;
 };
 

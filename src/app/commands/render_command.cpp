@@ -2,9 +2,13 @@
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <regex>
@@ -22,12 +26,49 @@ namespace {
 std::atomic<bool> gInterrupt{false};
 extern "C" void onSigint(int) { gInterrupt.store(true); }
 
+constexpr double kMiB = 1024.0 * 1024.0;
+
+// MemAvailable from /proc/meminfo, in bytes; 0 if unknown.
+uint64_t availableMemory() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  uint64_t kib = 0;
+  std::string unit;
+  while (f >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return 0;
+}
+
+// Resident memory of this process now, in bytes.
+uint64_t residentBytes() {
+  std::ifstream f("/proc/self/statm");
+  uint64_t size = 0, resident = 0;
+  f >> size >> resident;
+  return resident * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
 double peakMemoryMiB() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 }  // namespace
+
+uint64_t parseMemorySize(const std::string& text) {
+  // A number with an optional binary-unit suffix; no suffix: MiB.
+  static const std::regex re(R"(([0-9]+\.?[0-9]*)\s*([KkMmGgTt]?)(i?[Bb])?)");
+  std::smatch m;
+  if (!std::regex_match(text, m, re))
+    throw InputError(
+        fmt::format("--max-memory expects a size such as 4G, 512M or 2048 (MiB), got '{}'", text));
+  double v = std::stod(m[1].str());
+  char u = m[2].str().empty() ? 'M' : char(std::toupper(m[2].str()[0]));
+  double scale = u == 'K' ? 1024.0 : u == 'M' ? kMiB : u == 'G' ? kMiB * 1024 : kMiB * kMiB;
+  double bytes = v * scale;
+  if (!(bytes >= 1) || bytes > 1e18)
+    throw InputError(fmt::format("--max-memory '{}' is out of range", text));
+  return uint64_t(bytes);
+}
 
 void addDefine(std::map<std::string, std::string>& defines, const std::string& nv) {
   auto eq = nv.find('=');
@@ -76,6 +117,39 @@ int runRender(const RenderArgs& args) {
   std::unique_ptr<Integrator> integrator = makeIntegrator(scene->integrator);
   double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
+  // Memory: what is resident after loading, the film's buffers and the integrator's
+  // per-pass data, against --max-memory (default: available memory less a margin).
+  uint64_t memLimit = 0;
+  if (!args.maxMemory.empty()) {
+    memLimit = parseMemorySize(args.maxMemory);
+  } else if (uint64_t avail = availableMemory()) {
+    uint64_t margin = std::max<uint64_t>(avail / 10, 256ull << 20);
+    memLimit = avail > margin ? avail - margin : avail / 2;
+  }
+  const uint64_t pixels = uint64_t(scene->camera->width()) * uint64_t(scene->camera->height());
+  // Two double sums (image, pass), the float image and the output file's buffer.
+  const uint64_t filmBytes = pixels * (2 * 24 + 12 + 16);
+  const uint64_t sceneBytes = residentBytes();
+  const uint64_t integratorBytes = integrator->memoryEstimate(*scene);
+  const uint64_t estimate = sceneBytes + filmBytes + integratorBytes;
+  if (memLimit > 0 && estimate > memLimit) {
+    std::string hint;
+    if (integratorBytes > 0 && sceneBytes + filmBytes < memLimit)
+      hint = fmt::format(
+          "; photon counts at most {:.0f}% of these would fit",
+          std::floor(100.0 * double(memLimit - sceneBytes - filmBytes) / double(integratorBytes)));
+    else if (filmBytes > memLimit)
+      hint = fmt::format("; the {}x{} film alone needs {:.0f} MiB", scene->camera->width(),
+                         scene->camera->height(), double(filmBytes) / kMiB);
+    throw InputError(fmt::format(
+        "{}: this render needs about {:.0f} MiB (scene {:.0f} MiB, film {:.0f} MiB, {} {:.0f} "
+        "MiB) but {} is {:.0f} MiB{}",
+        args.scene, double(estimate) / kMiB, double(sceneBytes) / kMiB, double(filmBytes) / kMiB,
+        integrator->name(), double(integratorBytes) / kMiB,
+        args.maxMemory.empty() ? "the memory available (less a margin)" : "--max-memory",
+        double(memLimit) / kMiB, hint));
+  }
+
   RenderOptions opt;
   opt.spp = args.spp;
   opt.timeLimit = args.time;
@@ -111,10 +185,11 @@ int runRender(const RenderArgs& args) {
         "{{\n  \"scene\": \"{}\",\n  \"integrator\": \"{}\",\n  \"output\": \"{}\",\n"
         "  \"width\": {},\n  \"height\": {},\n  \"load_seconds\": {},\n  \"render_seconds\": {},\n"
         "  \"passes\": {},\n  \"spp\": {},\n  \"threads\": {},\n  \"rays\": {},\n"
-        "  \"peak_memory_mib\": {},\n  \"nonfinite_samples\": {},\n  \"interrupted\": {}",
+        "  \"peak_memory_mib\": {},\n  \"memory_estimate_mib\": {},\n"
+        "  \"nonfinite_samples\": {},\n  \"interrupted\": {}",
         args.scene, integrator->name(), args.outputs.front(), img.width, img.height, loadSeconds,
-        stats.seconds, stats.passes, stats.spp, threads, rays, mem, stats.nonFiniteSamples,
-        stats.interrupted ? "true" : "false");
+        stats.seconds, stats.passes, stats.spp, threads, rays, mem, double(estimate) / kMiB,
+        stats.nonFiniteSamples, stats.interrupted ? "true" : "false");
     for (const auto& [k, v] : integrator->statistics()) js << fmt::format(",\n  \"{}\": {}", k, v);
     js << "\n}\n";
   }

@@ -1,0 +1,192 @@
+// Robustness promises (issue 7): renders that would not fit in memory are refused before
+// any work with a message that says what would fit; SIGINT during photon tracing ends
+// the render at once with the image of the finished passes; degenerate input (zero-area
+// lights, degenerate triangles, zero-density and albedo-1 media) neither hangs nor
+// writes NaNs, and no path reaches the event caps.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "integrators/integrator.h"
+#include "integrators/render.h"
+#include "io/scene_loader.h"
+#include "test_files.h"
+
+namespace haze {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path dir() {
+  static fs::path d = test::processTempDir("robustness");
+  return d;
+}
+
+test::RunResult run(const std::string& args) { return test::runHazeBinary(args, dir()); }
+
+double jsonValue(const std::string& json, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex("\"" + key + "\": ([-0-9.e+]+)"))) return -1;
+  return std::stod(m[1].str());
+}
+
+const std::string kCornell = std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml";
+
+TEST(MemoryLimit, TooManyPhotonsAreRefusedWithWhatWouldFit) {
+  fs::path out = dir() / "mem.exr";
+  fs::remove(out);
+  auto r = run("render " + kCornell +
+               " -D res=16 --integrator photonmapper -P volumePhotons=100000000 --max-memory 1G "
+               "-o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--max-memory is 1024 MiB"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("would fit"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MemoryLimit, AGiantFilmIsRefused) {
+  fs::path out = dir() / "film.exr";
+  auto r = run("render " + kCornell + " -D res=8192 --max-memory 4G -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("film alone needs"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MemoryLimit, BadSizesAreUsageErrors) {
+  for (const char* bad : {"lots", "-5G", "0", "1e99G"}) {
+    auto r = run("render " + kCornell + " -D res=8 --max-memory " + bad + " -o " +
+                 (dir() / "bad.exr").string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--max-memory"), std::string::npos) << bad << ": " << r.err;
+  }
+}
+
+TEST(MemoryLimit, TheEstimateBoundsThePeak) {
+  // A render with a million photons per map: the estimate (resident scene + film +
+  // photon maps + beam structure) must lie above the measured peak, and not far above.
+  fs::path out = dir() / "est.exr", stats = dir() / "est.json";
+  auto r = run("render " + kCornell +
+               " -D res=32 -D spp=1 --integrator photonmapper -P volumeEstimate=beam "
+               "-P volumePhotons=1000000 -P globalPhotons=1000000 -P causticPhotons=0 -q "
+               "--stats " + stats.string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string js = test::slurp(stats);
+  double peak = jsonValue(js, "peak_memory_mib"), est = jsonValue(js, "memory_estimate_mib");
+  std::printf("[ figures  ] smoky-cornell, 1M + 1M photons, beam: estimate %.0f MiB, peak %.0f MiB\n",
+              est, peak);
+  EXPECT_GE(est, peak);
+  EXPECT_LE(est, 2.0 * peak);
+}
+
+TEST(Interrupt, SigintDuringPhotonTracingEndsAtOnce) {
+  // Photon tracing of 50 million volume photons takes far longer than the 1.5 s after
+  // which SIGINT arrives; haze must stop within a few seconds and write the image of the
+  // passes it finished (none), marked interrupted.
+  fs::path out = dir() / "int.exr", stats = dir() / "int.json";
+  fs::remove(out);
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::string o = out.string(), s = stats.string();
+    execl(HAZE_BINARY, HAZE_BINARY, "render", kCornell.c_str(), "-D", "res=16", "--integrator",
+          "photonmapper", "-P", "volumePhotons=50000000", "-o", o.c_str(), "--stats", s.c_str(),
+          "-q", (char*)nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  int status = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  waitpid(pid, &status, 0);
+  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_LT(waited, 5.0);
+  EXPECT_TRUE(fs::exists(out));
+  std::string js = test::slurp(stats);
+  EXPECT_NE(js.find("\"interrupted\": true"), std::string::npos) << js;
+  EXPECT_EQ(jsonValue(js, "passes"), 0.0) << js;
+}
+
+// Degenerate input that must neither hang nor produce NaNs.
+const char* kDegenerate = R"(<scene version="0.6.0">
+  <medium type="homogeneous" id="white">
+    <rgb name="sigmaS" value="20"/><rgb name="sigmaA" value="0"/>
+  </medium>
+  <medium type="homogeneous" id="empty">
+    <rgb name="sigmaS" value="0"/><rgb name="sigmaA" value="0"/>
+  </medium>
+  <medium type="heterogeneous" id="nothing">
+    <volume type="constvolume" name="density"><float name="value" value="0"/></volume>
+  </medium>
+  <sensor type="perspective">
+    <transform name="toWorld"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film>
+  </sensor>
+  <shape type="sphere"><float name="radius" value="0.8"/><bsdf type="null"/>
+    <ref name="interior" id="white"/></shape>
+  <shape type="cube"><transform name="toWorld"><translate x="2.5"/></transform><bsdf type="null"/>
+    <ref name="interior" id="empty"/></shape>
+  <shape type="cube"><transform name="toWorld"><translate x="-2.5"/></transform><bsdf type="null"/>
+    <ref name="interior" id="nothing"/></shape>
+  <shape type="obj"><string name="filename" value="degenerate.obj"/></shape>
+  FLAT
+  <emitter type="point"><point name="position" x="0" y="3" z="1"/><rgb name="intensity" value="10"/></emitter>
+</scene>
+)";
+
+TEST(Degenerate, ScenesRenderFiniteWithoutHittingTheCaps) {
+  // Degenerate triangles (collinear, repeated vertices), and an area light whose every
+  // triangle has zero area; an albedo-1 medium, an empty one, a zero-density grid.
+  std::ofstream(dir() / "degenerate.obj") << "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 0 0\n"
+                                             "f 1 2 3\nf 1 1 4\nf 1 2 4\n";
+  std::ofstream(dir() / "flat.obj") << "v 0 2 0\nv 1 2 0\nv 2 2 0\nf 1 2 3\nf 1 1 2\n";
+  auto write = [](const std::string& name, const std::string& extra) {
+    std::string text = kDegenerate;
+    text.replace(text.find("FLAT"), 4, extra);
+    std::ofstream(dir() / name) << text;
+    return (dir() / name).string();
+  };
+  // The zero-area light is refused at load time, with its line.
+  const std::string flat =
+      "<shape type=\"obj\"><string name=\"filename\" value=\"flat.obj\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"5\"/></emitter></shape>";
+  try {
+    loadScene(write("flat.xml", flat));
+    ADD_FAILURE() << "a zero-area emitter loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("surface area 0"), std::string::npos) << e.what();
+  }
+  std::unique_ptr<Scene> scene = loadScene(write("degenerate.xml", ""));
+  for (const char* name : {"volpath", "photonmapper"}) {
+    Properties p("integrator", name, {});
+    if (std::string(name) == "photonmapper") {
+      p.set("volumePhotons", Properties::Kind::Integer, 20000LL, {});
+      p.set("globalPhotons", Properties::Kind::Integer, 2000LL, {});
+      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
+    }
+    auto integ = makeIntegrator(p);
+    RenderOptions opt;
+    opt.spp = 8;
+    RenderStats rs;
+    Image img = render(*scene, *integ, opt, rs);
+    for (const Color& c : img.pixels) ASSERT_TRUE(c.isFinite() && c.minValue() >= 0) << name;
+    EXPECT_EQ(rs.nonFiniteSamples, 0u) << name;
+    for (const auto& [k, v] : integ->statistics()) {
+      if (k == "pathsCut" || k == "photonPathsCut") {
+        EXPECT_EQ(v, 0.0) << name << " " << k;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace haze
