@@ -14,10 +14,11 @@ comma := ,
 BUILD := build-san-$(subst $(comma),-,$(SANITIZE))
 CMAKE_FLAGS += -DHAZE_SANITIZE=$(SANITIZE)
 export ASAN_OPTIONS ?= detect_leaks=1:abort_on_error=0
+export LSAN_OPTIONS ?= suppressions=$(CURDIR)/tests/lsan.supp
 export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
 endif
 
-.PHONY: all setup build render test bench format clean gallery fuzz
+.PHONY: all setup build render test test-sanitizers bench format clean gallery fuzz
 
 all: build
 
@@ -34,8 +35,21 @@ render: build
 	@mkdir -p out
 	./$(BUILD)/haze render scenes/smoky-cornell.xml -o out/smoky-cornell.exr -o out/smoky-cornell.png
 
+CTEST_ARGS ?=
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+ifeq ($(CI),true)
+ifeq ($(SANITIZE),)
+	$(MAKE) test-sanitizers
+endif
+endif
+
+# In CI, `make test` ends with this quick subset under ASan and UBSan: the loaders and
+# readers of untrusted input, the photon map and beam query structures, the fuzz
+# regressions. (`make test SANITIZE=address,undefined` runs everything.)
+SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped
+test-sanitizers:
+	$(MAKE) test SANITIZE=address,undefined CI= CTEST_ARGS="-R '$(SAN_TESTS)'"
 
 bench: build
 	./$(BUILD)/bench/haze_bench

@@ -219,6 +219,9 @@ TEST(Cli, StatsJsonAndTimeBudget) {
 }
 
 TEST(Cli, PhotonMapperTracesNewPhotonsEachTimedPass) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "sanitizers change the time and memory this test measures";
+#endif
   fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
   fs::path out = tempDir() / "pm_timed.exr", stats = tempDir() / "pm_timed.json";
   Result r = run("render " + scene.string() + " --integrator photonmapper -D res=16 -D spp=1 -o " +

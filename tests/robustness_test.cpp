@@ -44,7 +44,8 @@ TEST(MemoryLimit, TooManyPhotonsAreRefusedWithWhatWouldFit) {
   fs::remove(out);
   auto r = run("render " + kCornell +
                " -D res=16 --integrator photonmapper -P volumePhotons=100000000 --max-memory 1G "
-               "-o " + out.string());
+               "-o " +
+               out.string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("--max-memory is 1024 MiB"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("would fit"), std::string::npos) << r.err;
@@ -70,18 +71,23 @@ TEST(MemoryLimit, BadSizesAreUsageErrors) {
 }
 
 TEST(MemoryLimit, TheEstimateBoundsThePeak) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "sanitizers change the time and memory this test measures";
+#endif
   // A render with a million photons per map: the estimate (resident scene + film +
   // photon maps + beam structure) must lie above the measured peak, and not far above.
   fs::path out = dir() / "est.exr", stats = dir() / "est.json";
   auto r = run("render " + kCornell +
                " -D res=32 -D spp=1 --integrator photonmapper -P volumeEstimate=beam "
                "-P volumePhotons=1000000 -P globalPhotons=1000000 -P causticPhotons=0 -q "
-               "--stats " + stats.string() + " -o " + out.string());
+               "--stats " +
+               stats.string() + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::string js = test::slurp(stats);
   double peak = jsonValue(js, "peak_memory_mib"), est = jsonValue(js, "memory_estimate_mib");
-  std::printf("[ figures  ] smoky-cornell, 1M + 1M photons, beam: estimate %.0f MiB, peak %.0f MiB\n",
-              est, peak);
+  std::printf(
+      "[ figures  ] smoky-cornell, 1M + 1M photons, beam: estimate %.0f MiB, peak %.0f MiB\n", est,
+      peak);
   EXPECT_GE(est, peak);
   EXPECT_LE(est, 2.0 * peak);
 }

@@ -320,13 +320,13 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
         }
       }
       if (isVertex) {
-        Vec3 pos(float(values[px]), float(values[py]), float(values[pz]));
+        Vec3 pos = Vec3(float(values[px]), float(values[py]), float(values[pz]));
         if (!isFinite(pos))
           fail(where, path, body.line(),
                fmt::format("vertex {} is not finite{}", item, itemNote()));
         mesh.positions.push_back(pos);
         if (pnx >= 0) {
-          Vec3 n(float(values[pnx]), float(values[pny]), float(values[pnz]));
+          Vec3 n = Vec3(float(values[pnx]), float(values[pny]), float(values[pnz]));
           if (!isFinite(n))
             fail(where, path, body.line(),
                  fmt::format("normal of vertex {} is not finite{}", item, itemNote()));

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 
@@ -61,7 +63,7 @@ uint64_t parseMemorySize(const std::string& text) {
   if (!std::regex_match(text, m, re))
     throw InputError(
         fmt::format("--max-memory expects a size such as 4G, 512M or 2048 (MiB), got '{}'", text));
-  double v = std::stod(m[1].str());
+  double v = std::strtod(m[1].str().c_str(), nullptr);
   char u = m[2].str().empty() ? 'M' : char(std::toupper(m[2].str()[0]));
   double scale = u == 'K' ? 1024.0 : u == 'M' ? kMiB : u == 'G' ? kMiB * 1024 : kMiB * kMiB;
   double bytes = v * scale;
@@ -88,11 +90,18 @@ void applyIntegratorParams(Properties& integrator, const std::vector<std::string
     SourceLoc loc{"-P " + nv, 0};
     if (value == "true" || value == "false")
       integrator.replace(name, Properties::Kind::Boolean, value == "true", loc);
-    else if (std::regex_match(value, integer))
-      integrator.replace(name, Properties::Kind::Integer, std::stoll(value), loc);
-    else if (std::regex_match(value, number))
-      integrator.replace(name, Properties::Kind::Float, std::stod(value), loc);
-    else
+    else if (std::regex_match(value, integer)) {
+      long long v = 0;
+      const char* end = value.data() + value.size();
+      const char* begin = value.data() + (value[0] == '+' ? 1 : 0);
+      if (std::from_chars(begin, end, v).ec != std::errc())
+        throw InputError(fmt::format("-P {}: the integer is out of range", nv));
+      integrator.replace(name, Properties::Kind::Integer, v, loc);
+    } else if (std::regex_match(value, number)) {
+      double v = std::strtod(value.c_str(), nullptr);
+      if (!std::isfinite(v)) throw InputError(fmt::format("-P {}: the number is out of range", nv));
+      integrator.replace(name, Properties::Kind::Float, v, loc);
+    } else
       integrator.replace(name, Properties::Kind::String, value, loc);
   }
 }
