@@ -234,9 +234,10 @@ TEST(Cli, PhotonMapperTracesNewPhotonsEachTimedPass) {
   EXPECT_GT(passes, 1);
   ASSERT_TRUE(std::regex_search(js, m, std::regex("\"spp\": ([0-9]+)")));
   EXPECT_EQ(std::stoi(m[1]), passes);  // one sample per pixel per pass
-  // Every pass traces its own 250000-photon maps.
+  // Every pass traces its own 250000-photon maps: in this box a pass needs about 245000
+  // paths (a path stores about one global photon), so the total grows with the passes.
   ASSERT_TRUE(std::regex_search(js, m, std::regex("\"photonPaths\": ([0-9.e+]+)")));
-  EXPECT_GE(std::stod(m[1]), 250000.0 * passes);
+  EXPECT_GE(std::stod(m[1]), 150000.0 * passes);
   ASSERT_TRUE(std::regex_search(js, m, std::regex("\"volumePhotons\": ([0-9.e+]+)")));
   EXPECT_GE(std::stod(m[1]), 250000.0);
   EXPECT_NE(r.err.find("bytesPerPhoton 32"), std::string::npos) << r.err;

@@ -96,8 +96,9 @@ uint64_t PhotonMapperIntegrator::memoryEstimate(const Scene& scene) const {
   // paths being merged, and the kd-tree's 16-byte node copy.
   uint64_t bytes = photons * (2 * sizeof(Photon) + 16);
   // The beam estimate: a radius (4) and the BVH over the volume photons (about 31
-  // bytes per photon measured; 48 allowed) plus the centres it is built from (16).
-  if (beam_) bytes += volume * (4 + 48 + 16);
+  // bytes per photon measured; 64 allowed, with the build's scratch) plus the centres it
+  // is built from (16).
+  if (beam_) bytes += volume * (4 + 64 + 16);
   return bytes;
 }
 

@@ -168,10 +168,13 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
 
   auto allDone = [&] { return std::all_of(done.begin(), done.end(), [](bool d) { return d; }); };
   while (emitter.hasLights() && !allDone() && next < maxPaths) {
-    // Size the round from the fill rates so far.
+    // The round is sized from the fill rates so far, for the map that will fill first, so that no
+    // map collects much more than it still needs (the batch's photons are held until merged): the
+    // peak memory stays near one copy of the maps. Which paths a map takes does not
+    // depend on the rounds, so neither do the maps.
     uint64_t nPaths = 16384;
     if (next > 0) {
-      nPaths = 0;
+      nPaths = ~uint64_t(0);
       for (int m = 0; m < kMapKinds; ++m) {
         if (done[m]) continue;
         uint64_t have = collected[m].size();
@@ -179,7 +182,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
             have == 0
                 ? next
                 : uint64_t(double(settings.wanted[m] - have) * double(next) / double(have) * 1.05);
-        nPaths = std::max(nPaths, need + chunk);
+        nPaths = std::min(nPaths, need + chunk);
       }
       nPaths = std::min<uint64_t>(nPaths, uint64_t(1) << 22);
     }
