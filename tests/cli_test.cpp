@@ -278,23 +278,12 @@ TEST(Cli, SigintWritesTheFinishedPasses) {
   fs::path scene = writeScene("sigint.xml", kGoodScene);
   fs::path out = tempDir() / "sigint.exr", stats = tempDir() / "sigint.json";
   fs::remove(out);
-  pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::string o = out.string(), s = stats.string(), sc = scene.string();
-    execl(HAZE_BINARY, HAZE_BINARY, "render", sc.c_str(), "-o", o.c_str(), "--time", "60",
-          "--stats", s.c_str(), "-q", (char*)nullptr);
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  kill(pid, SIGINT);
-  int status = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  waitpid(pid, &status, 0);
-  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  EXPECT_LT(waited, 10.0);
+  auto r = haze::test::interruptHazeBinary({"render", scene.string(), "-o", out.string(), "--time",
+                                            "60", "--stats", stats.string(), "-q"},
+                                           1500);
+  ASSERT_TRUE(r.exited);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_LT(r.waited, 10.0);
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(slurp(stats).find("\"interrupted\": true"), std::string::npos);
 }

@@ -4,11 +4,23 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "integrators/integrator.h"
 
 namespace haze::test {
+
+// photonmapper parameters for small test renders: the volume estimate and photon counts.
+inline Properties photonMapperProps(const std::string& estimator, long long volume,
+                                    long long global, long long caustic) {
+  Properties p("integrator", "photonmapper", {});
+  p.set("volumeEstimate", Properties::Kind::String, estimator, {});
+  p.set("volumePhotons", Properties::Kind::Integer, volume, {});
+  p.set("globalPhotons", Properties::Kind::Integer, global, {});
+  p.set("causticPhotons", Properties::Kind::Integer, caustic, {});
+  return p;
+}
 
 struct PixelStats {
   Color mean;

@@ -17,6 +17,7 @@
 #include "integrators/integrator.h"
 #include "integrators/render.h"
 #include "io/scene_loader.h"
+#include "render_util.h"
 #include "test_files.h"
 
 namespace haze {
@@ -98,24 +99,13 @@ TEST(Interrupt, SigintDuringPhotonTracingEndsAtOnce) {
   // passes it finished (none), marked interrupted.
   fs::path out = dir() / "int.exr", stats = dir() / "int.json";
   fs::remove(out);
-  pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::string o = out.string(), s = stats.string();
-    execl(HAZE_BINARY, HAZE_BINARY, "render", kCornell.c_str(), "-D", "res=16", "--integrator",
-          "photonmapper", "-P", "volumePhotons=50000000", "-o", o.c_str(), "--stats", s.c_str(),
-          "-q", (char*)nullptr);
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  kill(pid, SIGINT);
-  int status = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  waitpid(pid, &status, 0);
-  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  EXPECT_LT(waited, 5.0);
+  auto r = test::interruptHazeBinary(
+      {"render", kCornell, "-D", "res=16", "--integrator", "photonmapper", "-P",
+       "volumePhotons=50000000", "-o", out.string(), "--stats", stats.string(), "-q"},
+      1500);
+  ASSERT_TRUE(r.exited);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_LT(r.waited, 5.0);
   EXPECT_TRUE(fs::exists(out));
   std::string js = test::slurp(stats);
   EXPECT_NE(js.find("\"interrupted\": true"), std::string::npos) << js;
@@ -173,13 +163,9 @@ TEST(Degenerate, ScenesRenderFiniteWithoutHittingTheCaps) {
   }
   std::unique_ptr<Scene> scene = loadScene(write("degenerate.xml", ""));
   for (const char* name : {"volpath", "photonmapper"}) {
-    Properties p("integrator", name, {});
-    if (std::string(name) == "photonmapper") {
-      p.set("volumePhotons", Properties::Kind::Integer, 20000LL, {});
-      p.set("globalPhotons", Properties::Kind::Integer, 2000LL, {});
-      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
-    }
-    auto integ = makeIntegrator(p);
+    auto integ = makeIntegrator(std::string(name) == "photonmapper"
+                                    ? test::photonMapperProps("march", 20000, 2000, 0)
+                                    : Properties("integrator", name, {}));
     RenderOptions opt;
     opt.spp = 8;
     RenderStats rs;

@@ -9,6 +9,7 @@
 #include "integrators/integrator.h"
 #include "integrators/render.h"
 #include "io/scene_loader.h"
+#include "render_util.h"
 #include "test_files.h"
 
 namespace haze {
@@ -46,14 +47,8 @@ TEST_P(ShippedScene, RendersTinyWithEveryIntegrator) {
       loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/" + GetParam() + ".xml", {{"res", "12"}});
   for (const char* estimator : {"", "march", "beam"}) {
     std::string what = *estimator ? std::string("photonmapper ") + estimator : "volpath";
-    Properties p("integrator", *estimator ? "photonmapper" : "volpath", {});
-    if (*estimator) {
-      p.set("volumeEstimate", Properties::Kind::String, std::string(estimator), {});
-      p.set("volumePhotons", Properties::Kind::Integer, 20000LL, {});
-      p.set("globalPhotons", Properties::Kind::Integer, 5000LL, {});
-      p.set("causticPhotons", Properties::Kind::Integer, 5000LL, {});
-    }
-    auto integ = makeIntegrator(p);
+    auto integ = makeIntegrator(*estimator ? test::photonMapperProps(estimator, 20000, 5000, 5000)
+                                           : Properties("integrator", "volpath", {}));
     RenderOptions opt;
     opt.spp = 4;
     RenderStats rs;

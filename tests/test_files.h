@@ -1,13 +1,17 @@
 // Temporary files and process runs for the tests that run the haze binary.
 #pragma once
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace haze::test {
 
@@ -41,6 +45,37 @@ inline RunResult runHazeBinary(const std::string& args, const std::filesystem::p
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   r.err = slurp(errFile);
   r.out = slurp(outFile);
+  return r;
+}
+
+struct InterruptResult {
+  bool exited = false;  // exited normally (not by a signal)
+  int status = -1;      // its exit status
+  double waited = 0;    // seconds from SIGINT to exit
+};
+
+// Starts the haze binary with args, sends SIGINT after delayMs and waits for it to end.
+inline InterruptResult interruptHazeBinary(const std::vector<std::string>& args, int delayMs) {
+  std::vector<std::string> all{HAZE_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  InterruptResult r;
+  pid_t pid = fork();
+  if (pid < 0) return r;
+  if (pid == 0) {
+    execv(HAZE_BINARY, argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
+  kill(pid, SIGINT);
+  int status = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  waitpid(pid, &status, 0);
+  r.waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.exited = WIFEXITED(status);
+  r.status = r.exited ? WEXITSTATUS(status) : -1;
   return r;
 }
 
