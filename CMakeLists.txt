@@ -74,7 +74,7 @@ if(HAZE_FUZZ)
 else()
   enable_testing()
   add_subdirectory(tests)
-  if(benchmark_FOUND)
+  if(benchmark_FOUND AND NOT HAZE_SANITIZE)  # timings under sanitizers mean nothing
     add_subdirectory(bench)
   endif()
 endif()
