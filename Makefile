@@ -55,7 +55,7 @@ bench: build
 	./$(BUILD)/bench/haze_bench
 
 # The seed's scenes at equal time: docs/gallery/ and the table in docs/results.md (long:
-# about an hour on 2 cores; see bench/gallery.sh for its settings).
+# about 50 minutes on 2 cores; see bench/gallery.sh for its settings).
 gallery: build
 	bench/gallery.sh
 
