@@ -62,6 +62,26 @@ TEST(MemoryLimit, AGiantFilmIsRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(MemoryLimit, AMeshFileTooLargeToLoadIsRefusedBeforeReading) {
+  // A sparse 1 TiB OBJ file: refused from its size, before a byte is read.
+  fs::path big = dir() / "huge.obj";
+  { std::ofstream(big) << "v 0 0 0\n"; }
+  std::error_code ec;
+  fs::resize_file(big, uint64_t(1) << 40, ec);
+  if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 1 TiB file: " << ec.message();
+  fs::path sc = dir() / "huge.xml";
+  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<shape type=\"obj\"><string name=\"filename\" "
+                       "value=\"huge.obj\"/></shape>\n</scene>\n";
+  auto t0 = std::chrono::steady_clock::now();
+  auto r = run("info " + sc.string());
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fs::remove(big);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(sc.string() + ":2: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the mesh file is 1048576 MiB"), std::string::npos) << r.err;
+  EXPECT_LT(secs, 10.0);
+}
+
 TEST(MemoryLimit, BadSizesAreUsageErrors) {
   for (const char* bad : {"lots", "-5G", "0", "1e99G"}) {
     auto r = run("render " + kCornell + " -D res=8 --max-memory " + bad + " -o " +

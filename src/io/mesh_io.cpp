@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/log.h"
+#include "core/memory.h"
 #include "io/mesh_io_detail.h"
 
 #pragma GCC diagnostic push
@@ -34,6 +36,17 @@ void fail(const SourceLoc& where, const std::string& path, int line, const std::
 std::string readFile(const std::string& path, const SourceLoc& where) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(where, path, 0, fmt::format("cannot open mesh file: {}", std::strerror(errno)));
+  // Loading holds the text, the parser's arrays, the mesh and its BVH: about four times
+  // the file. Refuse at once what could not fit, rather than run out of memory.
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  const uint64_t avail = availableMemoryBytes();
+  constexpr double kMiB = 1024.0 * 1024.0;
+  if (!ec && avail > 0 && size > avail / 4)
+    fail(where, path, 0,
+         fmt::format("the mesh file is {:.0f} MiB; loading it needs about {:.0f} MiB, more "
+                     "than the {:.0f} MiB of memory available",
+                     double(size) / kMiB, 4.0 * double(size) / kMiB, double(avail) / kMiB));
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) fail(where, path, 0, "cannot read mesh file");

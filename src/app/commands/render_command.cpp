@@ -18,6 +18,7 @@
 #include "app/commands/commands.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/memory.h"
 #include "integrators/integrator.h"
 #include "integrators/render.h"
 #include "io/image_io.h"
@@ -29,17 +30,6 @@ std::atomic<bool> gInterrupt{false};
 extern "C" void onSigint(int) { gInterrupt.store(true); }
 
 constexpr double kMiB = 1024.0 * 1024.0;
-
-// MemAvailable from /proc/meminfo, in bytes; 0 if unknown.
-uint64_t availableMemory() {
-  std::ifstream f("/proc/meminfo");
-  std::string key;
-  uint64_t kib = 0;
-  std::string unit;
-  while (f >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024;
-  return 0;
-}
 
 // Resident memory of this process now, in bytes.
 uint64_t residentBytes() {
@@ -131,7 +121,7 @@ int runRender(const RenderArgs& args) {
   uint64_t memLimit = 0;
   if (!args.maxMemory.empty()) {
     memLimit = parseMemorySize(args.maxMemory);
-  } else if (uint64_t avail = availableMemory()) {
+  } else if (uint64_t avail = availableMemoryBytes()) {
     uint64_t margin = std::max<uint64_t>(avail / 10, 256ull << 20);
     memLimit = avail > margin ? avail - margin : avail / 2;
   }
