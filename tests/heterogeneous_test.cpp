@@ -337,13 +337,7 @@ TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
 }
 
 TEST_F(VolumeTest, BadVolFilesAreOneLineErrors) {
-  auto volScene = [&](const std::string& file) {
-    return scene(R"(<medium type="heterogeneous" id="m">
-<volume type="gridvolume" name="density">
-  <string name="filename" value=")" +
-                 file + R"("/>
-</volume></medium>)");
-  };
+  auto volScene = [&](const std::string& file) { return densityFileScene("gridvolume", file); };
   GridData good =
       grid(2, 2, 2, 1, box(Vec3(0.0f), Vec3(1.0f)), [](int, int, int, int) { return 1.0f; });
   std::string path = (dir_ / "good.vol").string();

@@ -39,6 +39,13 @@ class LoaderTest : public ::testing::Test {
     text_ = "<?xml version=\"1.0\"?>\n<scene version=\"0.6.0\">\n" + body + "\n</scene>\n";
     return write(name, text_);
   }
+  // A scene of one heterogeneous medium whose density is a volume of `type` read from
+  // `file` (the bad-volume-file tests).
+  std::string densityFileScene(const std::string& type, const std::string& file) {
+    return scene("<medium type=\"heterogeneous\" id=\"m\">\n<volume type=\"" + type +
+                 "\" name=\"density\">\n  <string name=\"filename\" value=\"" + file +
+                 "\"/>\n</volume></medium>");
+  }
   // 1-based line of the first occurrence of `needle` in the last scene() text.
   int lineOf(const std::string& needle) const { return lineIn(text_, needle); }
   static int lineIn(const std::string& text, const std::string& needle) {

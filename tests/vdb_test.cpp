@@ -111,13 +111,7 @@ TEST_F(VdbTest, SceneReadsAVdbVolume) {
 
 TEST_F(VdbTest, BadVdbFilesAreOneLineErrors) {
   openvdb::initialize();
-  auto vdbScene = [&](const std::string& file) {
-    return scene(R"(<medium type="heterogeneous" id="m">
-<volume type="vdbvolume" name="density">
-  <string name="filename" value=")" +
-                 file + R"("/>
-</volume></medium>)");
-  };
+  auto vdbScene = [&](const std::string& file) { return densityFileScene("vdbvolume", file); };
   auto writeGrid = [&](const std::string& name, openvdb::GridBase::Ptr g) {
     openvdb::io::File f((dir_ / name).string());
     f.write({g});

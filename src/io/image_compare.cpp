@@ -15,14 +15,21 @@ void checkPixelCount(const Image& im, const char* what) {
     throw InputError(fmt::format("{} is {}x{} but holds {} pixels", what, im.width, im.height,
                                  im.pixels.size()));
 }
-}  // namespace
 
-ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, int worstCount) {
+void checkComparable(const Image& img, const Image& ref) {
   checkPixelCount(img, "image");
   checkPixelCount(ref, "reference");
   if (img.width != ref.width || img.height != ref.height)
     throw InputError(fmt::format("image is {}x{} but reference is {}x{}", img.width, img.height,
                                  ref.width, ref.height));
+}
+
+// One channel's relative squared error, (v - r)^2 / (r^2 + 0.01).
+double relSquaredError(double v, double r) { return (v - r) * (v - r) / (r * r + kRelMseEpsilon); }
+}  // namespace
+
+ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, int worstCount) {
+  checkComparable(img, ref);
   if (mask) {
     checkPixelCount(*mask, "mask");
     if (mask->width != ref.width || mask->height != ref.height)
@@ -51,7 +58,7 @@ ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, i
         double sq = diff * diff;
         sumSq += sq;
         sumDiff += diff;
-        double rel = sq / (double(r[c]) * double(r[c]) + kRelMseEpsilon);
+        double rel = relSquaredError(v[c], r[c]);
         sumRel += rel;
         pixelRel += rel;
       }
@@ -80,11 +87,7 @@ ImageDiff compareImages(const Image& img, const Image& ref, const Image* mask, i
 }
 
 Image errorImage(const Image& img, const Image& ref, double lo, double hi) {
-  checkPixelCount(img, "image");
-  checkPixelCount(ref, "reference");
-  if (img.width != ref.width || img.height != ref.height)
-    throw InputError(fmt::format("image is {}x{} but reference is {}x{}", img.width, img.height,
-                                 ref.width, ref.height));
+  checkComparable(img, ref);
   // Stops of the ramp, evenly spaced in log10(relErr) between lo and hi.
   static const Color kStops[] = {
       {0.0f, 0.0f, 0.0f},   {0.05f, 0.03f, 0.35f}, {0.45f, 0.05f, 0.55f}, {0.85f, 0.15f, 0.25f},
@@ -97,10 +100,7 @@ Image errorImage(const Image& img, const Image& ref, double lo, double hi) {
   const double span = std::log10(hi) - std::log10(lo);
   for (size_t i = 0; i < ref.pixels.size(); ++i) {
     double e = 0;
-    for (int c = 0; c < 3; ++c) {
-      double diff = double(img.pixels[i][c]) - double(ref.pixels[i][c]);
-      e += diff * diff / (double(ref.pixels[i][c]) * double(ref.pixels[i][c]) + kRelMseEpsilon);
-    }
+    for (int c = 0; c < 3; ++c) e += relSquaredError(img.pixels[i][c], ref.pixels[i][c]);
     e /= 3;
     double u = std::isfinite(e) ? (e > 0 ? (std::log10(e) - std::log10(lo)) / span : 0.0) : 1.0;
     float f = float(std::clamp(u, 0.0, 1.0)) * float(kLast);

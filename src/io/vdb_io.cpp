@@ -23,22 +23,16 @@ void initOpenVdb() {
 // interpolated trilinearly between them; indexToWorld places index space in the world.
 class VdbVolume final : public Volume {
  public:
+  // range: the smallest and largest stored value, active or not (the sampler reads them
+  // all), as readVdbVolume found them while checking the grid.
   VdbVolume(openvdb::FloatGrid::Ptr grid, const Transform& indexToWorld, VdbLookup lookup,
-            std::string source)
+            std::pair<float, float> range, std::string source)
       : grid_(std::move(grid)),
         indexToWorld_(indexToWorld),
         worldToIndex_(indexToWorld.inverse()),
-        lookup_(lookup),
+        lo_(range.first),
+        hi_(range.second),
         source_(std::move(source)) {
-    // Every stored value (active or not) counts: the sampler reads them all.
-    bool any = false;
-    for (auto it = grid_->tree().cbeginValueAll(); it; ++it) {
-      float v = *it;
-      lo_ = any ? std::min(lo_, v) : v;
-      hi_ = any ? std::max(hi_, v) : v;
-      any = true;
-    }
-    if (!any) lo_ = hi_ = 0;
     openvdb::CoordBBox b = grid_->evalActiveVoxelBoundingBox();
     if (b.empty()) b = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
     // A value reaches one voxel past its own position.
@@ -50,7 +44,7 @@ class VdbVolume final : public Volume {
       worldBounds_.expand(indexToWorld_.point(Vec3((i & 1) ? indexHi_.x : indexLo_.x,
                                                    (i & 2) ? indexHi_.y : indexLo_.y,
                                                    (i & 4) ? indexHi_.z : indexLo_.z)));
-    if (lookup_ == VdbLookup::NanoVdb) {
+    if (lookup == VdbLookup::NanoVdb) {
       nano_ = nanovdb::openToNanoVDB(*grid_);
       nanoGrid_ = nano_.grid<float>();
     }
@@ -106,7 +100,6 @@ class VdbVolume final : public Volume {
  private:
   openvdb::FloatGrid::Ptr grid_;
   Transform indexToWorld_, worldToIndex_;
-  VdbLookup lookup_;
   nanovdb::GridHandle<nanovdb::HostBuffer> nano_;
   const nanovdb::NanoGrid<float>* nanoGrid_ = nullptr;
   Vec3 indexLo_, indexHi_;
@@ -165,14 +158,22 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
                "grid '{}' of OpenVDB file '{}' has background {}; haze needs 0 (the volume is "
                "zero outside the grid)",
                gridName, path, bg);
-  for (auto it = grid->tree().cbeginValueAll(); it; ++it)
-    if (!std::isfinite(*it) || *it < 0) {
+  // One pass over every stored value: checked, and its range kept for the volume.
+  bool any = false;
+  float lo = 0, hi = 0;
+  for (auto it = grid->tree().cbeginValueAll(); it; ++it) {
+    const float v = *it;
+    if (!std::isfinite(v) || v < 0) {
       openvdb::CoordBBox cb;
       it.getBoundingBox(cb);
       throwInput(at, "grid '{}' of OpenVDB file '{}' has the value {} at voxel ({}, {}, {})",
-                 gridName, path, float(*it), cb.min().x(), cb.min().y(), cb.min().z());
+                 gridName, path, v, cb.min().x(), cb.min().y(), cb.min().z());
     }
-  return std::make_shared<VdbVolume>(grid, indexToWorld, lookup, path);
+    lo = any ? std::min(lo, v) : v;
+    hi = any ? std::max(hi, v) : v;
+    any = true;
+  }
+  return std::make_shared<VdbVolume>(grid, indexToWorld, lookup, std::make_pair(lo, hi), path);
 }
 
 void writeVdb(const std::string& path, const GridData& d, const std::string& gridName) {

@@ -167,6 +167,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
   uint64_t next = 0;  // paths traced so far
 
   auto allDone = [&] { return std::all_of(done.begin(), done.end(), [](bool d) { return d; }); };
+  auto interrupted = [&] { return settings.interrupt && settings.interrupt->load(); };
   while (emitter.hasLights() && !allDone() && next < maxPaths) {
     // The round is sized from the fill rates so far, for the map that will fill first, so that no
     // map collects much more than it still needs (the batch's photons are held until merged): the
@@ -201,7 +202,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
     for (int m = 0; m < kMapKinds; ++m)
       if (done[m]) round.wanted[m] = 0;
     tbb::parallel_for(uint64_t(0), nChunks, [&](uint64_t c) {
-      if (settings.interrupt && settings.interrupt->load()) return;
+      if (interrupted()) return;
       ChunkOut& o = outs[c];
       uint64_t first = base + c * chunk, last = std::min(base + nPaths, first + chunk);
       PhotonPathOutput path;
@@ -240,7 +241,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       outs[c] = ChunkOut();
     }
     next = base + nPaths;
-    if (settings.interrupt && settings.interrupt->load()) {
+    if (interrupted()) {
       result.interrupted = true;
       break;
     }

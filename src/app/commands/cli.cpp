@@ -113,10 +113,4 @@ int CommandLine::run() {
   }
 }
 
-std::string CommandLine::commandName() const {
-  for (const CLI::App* s : {impl_->render, impl_->info, impl_->diff, impl_->convert, impl_->smoke})
-    if (*s) return s->get_name();
-  return "";
-}
-
 }  // namespace haze

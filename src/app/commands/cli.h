@@ -2,7 +2,6 @@
 #pragma once
 #include <memory>
 #include <optional>
-#include <string>
 
 namespace haze {
 
@@ -15,8 +14,6 @@ class CommandLine {
   std::optional<int> parse(int argc, const char* const* argv);
   // Runs the parsed command: 0 success, 2 bad input (one line), 1 internal error.
   int run();
-  // The parsed subcommand's name ("render", "info", ...), for tests and fuzzing.
-  std::string commandName() const;
 
  private:
   struct Impl;

@@ -39,13 +39,6 @@ uint64_t residentBytes() {
   return resident * uint64_t(sysconf(_SC_PAGESIZE));
 }
 
-double peakMemoryMiB() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-}  // namespace
-
 uint64_t parseMemorySize(const std::string& text) {
   // A number with an optional binary-unit suffix; no suffix: MiB.
   static const std::regex re(R"(([0-9]+\.?[0-9]*)\s*([KkMmGgTt]?)(i?[Bb])?)");
@@ -61,6 +54,13 @@ uint64_t parseMemorySize(const std::string& text) {
     throw InputError(fmt::format("--max-memory '{}' is out of range", text));
   return uint64_t(bytes);
 }
+
+double peakMemoryMiB() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+}  // namespace
 
 void addDefine(std::map<std::string, std::string>& defines, const std::string& nv) {
   auto eq = nv.find('=');
