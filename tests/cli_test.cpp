@@ -280,7 +280,7 @@ TEST(Cli, SigintWritesTheFinishedPasses) {
   fs::remove(out);
   auto r = haze::test::interruptHazeBinary({"render", scene.string(), "-o", out.string(), "--time",
                                             "60", "--stats", stats.string(), "-q"},
-                                           1500);
+                                           1500, tempDir() / "sigint.err");
   ASSERT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0);
   EXPECT_LT(r.waited, 10.0);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,6 +17,7 @@
 
 #include "integrators/integrator.h"
 #include "integrators/render.h"
+#include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "render_util.h"
 #include "test_files.h"
@@ -78,8 +80,54 @@ TEST(MemoryLimit, AMeshFileTooLargeToLoadIsRefusedBeforeReading) {
   fs::remove(big);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find(sc.string() + ":2: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("the mesh file is 1048576 MiB"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the mesh file is 1 TiB"), std::string::npos) << r.err;
   EXPECT_LT(secs, 10.0);
+}
+
+TEST(MemoryLimit, MaxMemoryBoundsTheMeshesAndGridsLoaded) {
+  // A sparse 1 GiB OBJ would load in the memory of most machines, but not under
+  // --max-memory 2G (loading takes about four times the file); a sparse .vol whose
+  // header claims 4096x4096x2048 floats (128 GiB) is refused before it is allocated.
+  fs::path big = dir() / "big.obj";
+  { std::ofstream(big) << "v 0 0 0\n"; }
+  std::error_code ec;
+  fs::resize_file(big, uint64_t(1) << 30, ec);
+  if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 1 GiB file: " << ec.message();
+  fs::path sc = dir() / "big.xml", out = dir() / "big.exr";
+  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<shape type=\"obj\"><string name=\"filename\" "
+                       "value=\"big.obj\"/></shape>\n</scene>\n";
+  auto r = run("render " + sc.string() + " --max-memory 2G -o " + out.string());
+  fs::remove(big);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(sc.string() + ":2: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the mesh file is 1 GiB; loading it needs about 4 GiB, more than the"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("left of --max-memory"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  fs::path vol = dir() / "big.vol";
+  {
+    std::ofstream f(vol, std::ios::binary);
+    const int32_t ints[] = {1, 4096, 4096, 2048, 1};
+    const float box[] = {0, 0, 0, 1, 1, 1};
+    f.write("VOL\3", 4);
+    f.write(reinterpret_cast<const char*>(ints), sizeof(ints));
+    f.write(reinterpret_cast<const char*>(box), sizeof(box));
+  }
+  fs::resize_file(vol, 48 + 4 * (uint64_t(4096) * 4096 * 2048), ec);
+  if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 128 GiB file: " << ec.message();
+  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<medium type=\"heterogeneous\" id=\"m\">\n"
+                       "<volume type=\"gridvolume\" name=\"density\"><string name=\"filename\" "
+                       "value=\"big.vol\"/></volume></medium>\n</scene>\n";
+  r = run("info " + sc.string());
+  fs::remove(vol);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(sc.string() + ":3: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("holds 4096x4096x2048x1 values; loading it needs about 128 GiB"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(MemoryLimit, BadSizesAreUsageErrors) {
@@ -122,7 +170,7 @@ TEST(Interrupt, SigintDuringPhotonTracingEndsAtOnce) {
   auto r = test::interruptHazeBinary(
       {"render", kCornell, "-D", "res=16", "--integrator", "photonmapper", "-P",
        "volumePhotons=50000000", "-o", out.string(), "--stats", stats.string(), "-q"},
-      1500);
+      1500, dir() / "int.err");
   ASSERT_TRUE(r.exited);
   EXPECT_EQ(r.status, 0);
   EXPECT_LT(r.waited, 5.0);
@@ -130,6 +178,71 @@ TEST(Interrupt, SigintDuringPhotonTracingEndsAtOnce) {
   std::string js = test::slurp(stats);
   EXPECT_NE(js.find("\"interrupted\": true"), std::string::npos) << js;
   EXPECT_EQ(jsonValue(js, "passes"), 0.0) << js;
+}
+
+TEST(SampleCounts, OutOfRangeCountsAreUsageErrors) {
+  fs::path out = dir() / "spp.exr";
+  fs::remove(out);
+  for (const std::string& bad :
+       {std::string("--spp 2000000000"), std::string("--spp 0"), std::string("--time nan"),
+        std::string("--time inf"), std::string("-D spp=2000000000")}) {
+    auto r = run("render " + kCornell + " -D res=8 " + bad + " -o " + out.string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+  auto r = run("render " + kCornell + " -D res=8 --spp 2000000000 -o " + out.string());
+  EXPECT_NE(r.err.find("--spp must be in [1, 1073741824]"), std::string::npos) << r.err;
+  r = run("render " + kCornell + " -D res=8 -D spp=2000000000 -o " + out.string());
+  EXPECT_NE(r.err.find("smoky-cornell.xml:26: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sampleCount"), std::string::npos) << r.err;
+}
+
+TEST(SampleCounts, AnAbsurdCountIsAnnouncedAndEndsCleanlyOnSigint) {
+  // 2^30 samples per pixel: haze projects the time from the first seconds, says so, and
+  // on SIGINT writes the samples it finished. The photon mapper takes a pass's samples
+  // in rounds of 16, so a single pass of 2^30 samples keeps the rounds that finished.
+  for (const char* integ : {"volpath", "photonmapper"}) {
+    SCOPED_TRACE(integ);
+    fs::path out = dir() / "absurd.exr", stats = dir() / "absurd.json";
+    fs::remove(out);
+    std::vector<std::string> args{"render",  kCornell,      "--integrator", integ,
+                                  "--spp",   "1073741824",  "-o",           out.string(),
+                                  "--stats", stats.string()};
+    if (std::string(integ) == "volpath")
+      args.insert(args.end(), {"-D", "res=48"});
+    else
+      args.insert(args.end(), {"-D", "res=16", "-P", "globalPhotons=2000", "-P",
+                               "volumePhotons=2000", "-P", "causticPhotons=0"});
+    auto r = test::interruptHazeBinary(args, 4000, dir() / "absurd.err");
+    ASSERT_TRUE(r.exited);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_LT(r.waited, 5.0);
+    EXPECT_NE(r.err.find("1073741824 samples per pixel at this speed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("take about"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    ASSERT_TRUE(fs::exists(out));
+    std::string js = test::slurp(stats);
+    EXPECT_NE(js.find("\"interrupted\": true"), std::string::npos) << js;
+    const double spp = jsonValue(js, "spp"), passes = jsonValue(js, "passes");
+    EXPECT_GT(spp, 0.0) << js;
+    if (std::string(integ) == "photonmapper") {
+      EXPECT_EQ(passes, 1.0) << js;
+      EXPECT_EQ(std::fmod(spp, 16.0), 0.0) << js;
+    } else {
+      EXPECT_EQ(passes, spp) << js;
+    }
+    Image img = readImage(out.string());
+    for (const Color& c : img.pixels) ASSERT_TRUE(c.isFinite() && c.minValue() >= 0);
+  }
+}
+
+TEST(Threads, MoreThreadsThanTheMachineHasAreCappedAndSaid) {
+  auto r = run("render " + kCornell + " -D res=8 --spp 1 --threads 100000 --stats " +
+               (dir() / "threads.json").string() + " -o " + (dir() / "threads.exr").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("--threads 100000: this machine runs at most"), std::string::npos) << r.err;
+  EXPECT_LT(jsonValue(test::slurp(dir() / "threads.json"), "threads"), 100000.0);
 }
 
 // Degenerate input that must neither hang nor produce NaNs.

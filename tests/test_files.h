@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,10 +53,13 @@ struct InterruptResult {
   bool exited = false;  // exited normally (not by a signal)
   int status = -1;      // its exit status
   double waited = 0;    // seconds from SIGINT to exit
+  std::string err;      // what it wrote on stderr
 };
 
-// Starts the haze binary with args, sends SIGINT after delayMs and waits for it to end.
-inline InterruptResult interruptHazeBinary(const std::vector<std::string>& args, int delayMs) {
+// Starts the haze binary with args, sends SIGINT after delayMs and waits for it to end;
+// its stderr goes to errFile.
+inline InterruptResult interruptHazeBinary(const std::vector<std::string>& args, int delayMs,
+                                           const std::filesystem::path& errFile) {
   std::vector<std::string> all{HAZE_BINARY};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -65,6 +69,7 @@ inline InterruptResult interruptHazeBinary(const std::vector<std::string>& args,
   pid_t pid = fork();
   if (pid < 0) return r;
   if (pid == 0) {
+    if (!std::freopen(errFile.c_str(), "w", stderr)) _exit(126);
     execv(HAZE_BINARY, argv.data());
     _exit(127);
   }
@@ -76,6 +81,7 @@ inline InterruptResult interruptHazeBinary(const std::vector<std::string>& args,
   r.waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.exited = WIFEXITED(status);
   r.status = r.exited ? WEXITSTATUS(status) : -1;
+  r.err = slurp(errFile);
   return r;
 }
 

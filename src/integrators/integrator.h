@@ -40,6 +40,12 @@ class Integrator {
     (void)scene;
     return 0;
   }
+  // The parameters that would scale the per-pass data by `fraction` (e.g. "-P
+  // globalPhotons=1000"), for the message of a refused render; empty if none.
+  virtual std::string scaledCounts(const Scene& scene, double fraction) const {
+    (void)scene, (void)fraction;
+    return {};
+  }
   // A flag that SIGINT sets: long work inside a pass (photon tracing) stops early.
   void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
 

@@ -102,6 +102,17 @@ uint64_t PhotonMapperIntegrator::memoryEstimate(const Scene& scene) const {
   return bytes;
 }
 
+std::string PhotonMapperIntegrator::scaledCounts(const Scene& scene, double fraction) const {
+  static const char* names[kMapKinds] = {"globalPhotons", "causticPhotons", "volumePhotons"};
+  std::string out;
+  for (int m = 0; m < kMapKinds; ++m) {
+    if (wanted_[m] == 0 || (m == kVolumeMap && scene.media.empty())) continue;
+    out += fmt::format("{}-P {}={}", out.empty() ? "" : " ", names[m],
+                       uint64_t(std::floor(double(wanted_[m]) * fraction)));
+  }
+  return out;
+}
+
 void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t seed) {
   PhotonTracerSettings s;
   s.wanted = wanted_;

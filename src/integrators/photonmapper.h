@@ -22,6 +22,7 @@ class PhotonMapperIntegrator final : public Integrator {
   std::vector<std::pair<std::string, std::string>> parameters() const override;
   std::vector<std::pair<std::string, double>> statistics() const override;
   uint64_t memoryEstimate(const Scene& scene) const override;
+  std::string scaledCounts(const Scene& scene, double fraction) const override;
 
   // The photon maps of the current pass (tests read them).
   const PhotonTracingResult& photons() const { return photons_; }

@@ -20,8 +20,8 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  int passes = 0;
-  int spp = 0;
+  int64_t passes = 0;  // passes with samples in the image (the last may be partial)
+  int64_t spp = 0;     // samples per pixel in the image
   double seconds = 0;
   uint64_t nonFiniteSamples = 0;
   bool interrupted = false;

@@ -40,13 +40,12 @@ std::string readFile(const std::string& path, const SourceLoc& where) {
   // the file. Refuse at once what could not fit, rather than run out of memory.
   std::error_code ec;
   const uint64_t size = std::filesystem::file_size(path, ec);
-  const uint64_t avail = availableMemoryBytes();
-  constexpr double kMiB = 1024.0 * 1024.0;
-  if (!ec && avail > 0 && size > avail / 4)
-    fail(where, path, 0,
-         fmt::format("the mesh file is {:.0f} MiB; loading it needs about {:.0f} MiB, more "
-                     "than the {:.0f} MiB of memory available",
-                     double(size) / kMiB, 4.0 * double(size) / kMiB, double(avail) / kMiB));
+  if (!ec) {
+    std::string shortfall = memoryShortfall(4 * size);
+    if (!shortfall.empty())
+      fail(where, path, 0,
+           fmt::format("the mesh file is {}; loading it needs {}", formatBytes(size), shortfall));
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) fail(where, path, 0, "cannot read mesh file");

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <mutex>
+
+#include "core/memory.h"
 
 namespace haze {
 
@@ -123,6 +126,15 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
                                             const Transform& toWorld, const SourceLoc& at,
                                             VdbLookup lookup) {
   initOpenVdb();
+  // The grid in memory is at least as large as the file (more if it is compressed).
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (!ec) {
+    std::string shortfall = memoryShortfall(size);
+    if (!shortfall.empty())
+      throwInput(at, "OpenVDB file '{}' is {}; loading it needs {}", path, formatBytes(size),
+                 shortfall);
+  }
   openvdb::GridBase::Ptr base;
   std::vector<std::string> names;
   try {

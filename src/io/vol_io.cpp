@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/memory.h"
+
 namespace haze {
 
 GridData readVol(const std::string& path, const SourceLoc& at) {
@@ -53,6 +55,11 @@ GridData readVol(const std::string& path, const SourceLoc& at) {
   if (uint64_t(size) != expect)
     throw bad(fmt::format("is {} bytes, but its header ({}x{}x{}, {} channel(s)) needs {}", size,
                           d.nx, d.ny, d.nz, d.channels, expect));
+  // Refuse a grid that could not fit before allocating it (a sparse file can claim 256 GiB).
+  std::string shortfall = memoryShortfall(4 * count);
+  if (!shortfall.empty())
+    throw bad(fmt::format("holds {}x{}x{}x{} values; loading it needs {}", d.nx, d.ny, d.nz,
+                          d.channels, shortfall));
   d.values.resize(count);
   f.read(reinterpret_cast<char*>(d.values.data()), std::streamsize(4 * count));
   if (!f) throw bad("could not be read to the end");

@@ -2,7 +2,6 @@
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -30,14 +29,7 @@ std::atomic<bool> gInterrupt{false};
 extern "C" void onSigint(int) { gInterrupt.store(true); }
 
 constexpr double kMiB = 1024.0 * 1024.0;
-
-// Resident memory of this process now, in bytes.
-uint64_t residentBytes() {
-  std::ifstream f("/proc/self/statm");
-  uint64_t size = 0, resident = 0;
-  f >> size >> resident;
-  return resident * uint64_t(sysconf(_SC_PAGESIZE));
-}
+constexpr int kMaxSpp = 1 << 30;  // as the sampler's sampleCount
 
 uint64_t parseMemorySize(const std::string& text) {
   // A number with an optional binary-unit suffix; no suffix: MiB.
@@ -101,11 +93,20 @@ int runRender(const RenderArgs& args) {
   setLogQuiet(args.quiet);
   if (args.outputs.empty()) throw InputError("render needs an output file (-o OUT.exr)");
   for (const auto& o : args.outputs) checkOutputPath(o);
-  if (args.spp == 0 || args.spp < -1) throw InputError("--spp must be at least 1");
-  if (args.time == 0 || args.time < -1) throw InputError("--time must be positive");
+  if (args.spp != -1 && (args.spp < 1 || args.spp > kMaxSpp))
+    throw InputError(fmt::format("--spp must be in [1, {}], got {}", kMaxSpp, args.spp));
+  if (args.time != -1 && !(args.time > 0 && std::isfinite(args.time)))
+    throw InputError(fmt::format("--time must be a positive number of seconds, got {}", args.time));
   if (args.threads < 0) throw InputError("--threads must be at least 1");
+  // Scene loading checks meshes and grids against the same budget as the render.
+  setMemoryLimit(args.maxMemory.empty() ? 0 : parseMemorySize(args.maxMemory));
 
-  int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
+  // TBB never runs more workers than the hardware has, whatever the limit says.
+  const int hardware = tbb::info::default_concurrency();
+  int threads = args.threads > 0 ? std::min(args.threads, hardware) : hardware;
+  if (args.threads > hardware)
+    logWarning(fmt::format("--threads {}: this machine runs at most {} threads; using {}",
+                           args.threads, hardware, hardware));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
 
   auto t0 = Clock::now();
@@ -116,37 +117,35 @@ int runRender(const RenderArgs& args) {
   std::unique_ptr<Integrator> integrator = makeIntegrator(scene->integrator);
   double loadSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  // Memory: what is resident after loading, the film's buffers and the integrator's
-  // per-pass data, against --max-memory (default: available memory less a margin).
-  uint64_t memLimit = 0;
-  if (!args.maxMemory.empty()) {
-    memLimit = parseMemorySize(args.maxMemory);
-  } else if (uint64_t avail = availableMemoryBytes()) {
-    uint64_t margin = std::max<uint64_t>(avail / 10, 256ull << 20);
-    memLimit = avail > margin ? avail - margin : avail / 2;
-  }
+  // Memory: what is resident after loading, the film's buffers, the threads' stacks and
+  // scratch, and the integrator's per-pass data, against --max-memory (default:
+  // available memory less a margin).
+  const uint64_t memLimit = memoryLimitBytes();
   const uint64_t pixels = uint64_t(scene->camera->width()) * uint64_t(scene->camera->height());
-  // Two double sums (image, pass), the float image and the output file's buffer.
+  // Two double sums (image, round), the float image and the output file's buffer.
   const uint64_t filmBytes = pixels * (2 * 24 + 12 + 16);
   const uint64_t sceneBytes = residentBytes();
+  const uint64_t threadBytes = uint64_t(threads) * (8ull << 20);
   const uint64_t integratorBytes = integrator->memoryEstimate(*scene);
-  const uint64_t estimate = sceneBytes + filmBytes + integratorBytes;
+  const uint64_t fixedBytes = sceneBytes + filmBytes + threadBytes;
+  const uint64_t estimate = fixedBytes + integratorBytes;
   if (memLimit > 0 && estimate > memLimit) {
     std::string hint;
-    if (integratorBytes > 0 && sceneBytes + filmBytes < memLimit)
-      hint = fmt::format(
-          "; photon counts at most {:.0f}% of these would fit",
-          std::floor(100.0 * double(memLimit - sceneBytes - filmBytes) / double(integratorBytes)));
-    else if (filmBytes > memLimit)
+    if (integratorBytes > 0 && fixedBytes < memLimit) {
+      const double fraction = double(memLimit - fixedBytes) / double(integratorBytes);
+      hint = fmt::format("; photon counts at most {:.0f}% of these would fit",
+                         std::floor(100.0 * fraction));
+      std::string counts = integrator->scaledCounts(*scene, fraction);
+      if (!counts.empty()) hint += " (" + counts + ")";
+    } else if (filmBytes > memLimit)
       hint = fmt::format("; the {}x{} film alone needs {:.0f} MiB", scene->camera->width(),
                          scene->camera->height(), double(filmBytes) / kMiB);
     throw InputError(fmt::format(
-        "{}: this render needs about {:.0f} MiB (scene {:.0f} MiB, film {:.0f} MiB, {} {:.0f} "
-        "MiB) but {} is {:.0f} MiB{}",
+        "{}: this render needs about {:.0f} MiB (scene {:.0f} MiB, film {:.0f} MiB, {} threads "
+        "{:.0f} MiB, {} {:.0f} MiB) but {} is {:.0f} MiB{}",
         args.scene, double(estimate) / kMiB, double(sceneBytes) / kMiB, double(filmBytes) / kMiB,
-        integrator->name(), double(integratorBytes) / kMiB,
-        args.maxMemory.empty() ? "the memory available (less a margin)" : "--max-memory",
-        double(memLimit) / kMiB, hint));
+        threads, double(threadBytes) / kMiB, integrator->name(), double(integratorBytes) / kMiB,
+        memoryLimitName(), double(memLimit) / kMiB, hint));
   }
 
   RenderOptions opt;
@@ -167,15 +166,18 @@ int runRender(const RenderArgs& args) {
   if (!args.quiet) {
     std::string extra;
     for (const auto& [k, v] : integrator->statistics()) extra += fmt::format(", {} {}", k, v);
-    fmt::print(stderr,
-               "haze: {} ({}), load {:.2f}s, render {:.2f}s, {} passes, {} spp, {} threads, "
-               "{} rays, peak memory {:.0f} MiB{}{}{}\n",
-               args.outputs.front(), integrator->name(), loadSeconds, stats.seconds, stats.passes,
-               stats.spp, threads, rays, mem, extra,
-               stats.nonFiniteSamples
-                   ? fmt::format(", {} non-finite samples dropped", stats.nonFiniteSamples)
-                   : "",
-               stats.interrupted ? " (interrupted: image of the finished passes)" : "");
+    fmt::print(
+        stderr,
+        "haze: {} ({}), load {:.2f}s, render {:.2f}s, {} passes, {} spp, {} threads, "
+        "{} rays, peak memory {:.0f} MiB{}{}{}\n",
+        args.outputs.front(), integrator->name(), loadSeconds, stats.seconds, stats.passes,
+        stats.spp, threads, rays, mem, extra,
+        stats.nonFiniteSamples
+            ? fmt::format(", {} non-finite samples dropped", stats.nonFiniteSamples)
+            : "",
+        stats.interrupted
+            ? fmt::format(" (interrupted: image of the {} samples per pixel finished)", stats.spp)
+            : "");
   }
   if (!args.statsFile.empty()) {
     std::ofstream js(args.statsFile);
