@@ -89,6 +89,24 @@ TEST_F(LoaderTest, ObjNonFiniteVertex) {
   expectError(path, lineOf("filename"), {"nan.obj:2:", "'nan'", "finite"});
 }
 
+TEST_F(LoaderTest, ObjLinesHazeDoesNotReadAreSkippedAndNulIsRefused) {
+  // Skin weights, lines, points, material files, groups: none is a triangle, and their
+  // numbers are never parsed (a huge "vw" joint id was undefined behaviour in
+  // tinyobjloader; fuzzing found it).
+  TriangleMesh m = loadObj(write("extra.obj",
+                                 "vw 0 99999999999999999999999999999999999999 1\n"
+                                 "mtllib nowhere.mtl\nusemtl x\nl 1 99999999999999999999\n"
+                                 "p 99999999999999999999\no a\ns 1\n"
+                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                           {});
+  EXPECT_EQ(m.triangleCount(), 1u);
+  EXPECT_EQ(m.positions.size(), 3u);
+  write("nul.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0 \0 7\nf 1 2 3\n", 36));
+  std::string path =
+      scene("<shape type=\"obj\"><string name=\"filename\" value=\"nul.obj\"/></shape>");
+  expectError(path, lineOf("filename"), {"nul.obj:3:", "NUL byte"});
+}
+
 TEST_F(LoaderTest, MissingMeshFile) {
   std::string path = scene(
       "<shape type=\"obj\">\n\n  <string name=\"filename\" value=\"nowhere.obj\"/>\n</shape>");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -90,8 +91,11 @@ bool parseIndex(const std::string& s, long& out) {
 }
 
 // tinyobjloader accepts what it cannot parse as 0 and only warns about indices out of
-// range; this pass finds those problems first, with their line numbers.
-void checkObjText(const std::string& text, const SourceLoc& where, const std::string& path) {
+// range; this pass finds those problems first, with their line numbers. It also blanks
+// every line haze does not read (anything but v, vt, vn and f), so that tinyobjloader
+// never parses them: its readers of other lines (skin weights "vw", "mtllib" files)
+// are beyond what haze checks (fuzzing found "vw" converting a huge number to int).
+void checkObjText(std::string& text, const SourceLoc& where, const std::string& path) {
   long counts[3] = {0, 0, 0};  // v, vt, vn
   long maxIndex[3] = {0, 0, 0};
   int maxLine[3] = {0, 0, 0};
@@ -107,7 +111,10 @@ void checkObjText(const std::string& text, const SourceLoc& where, const std::st
     std::vector<std::pair<const char*, const char*>> toks;
     const char* p = text.data() + pos;
     const char* end = text.data() + eol;
+    const size_t lineStart = pos;
     pos = next;
+    if (std::memchr(p, '\0', size_t(end - p)))
+      fail(where, path, line, "a NUL byte: an OBJ file is text");
     while (p < end) {
       while (p < end && (*p == ' ' || *p == '\t')) ++p;
       if (p >= end || *p == '#') break;
@@ -132,7 +139,10 @@ void checkObjText(const std::string& text, const SourceLoc& where, const std::st
       counts[key == "v" ? 0 : key == "vt" ? 1 : 2]++;
       continue;
     }
-    if (key != "f") continue;
+    if (key != "f") {
+      std::fill(text.begin() + long(lineStart), text.begin() + long(eol), ' ');
+      continue;
+    }
     if (toks.size() < 4) fail(where, path, line, "a face needs at least 3 vertices");
     for (size_t i = 1; i < toks.size(); ++i) {
       std::string corner(toks[i].first, toks[i].second);
