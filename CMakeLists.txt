@@ -23,6 +23,11 @@ if(HAZE_SANITIZE)
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
   add_link_options(-fsanitize=${HAZE_SANITIZE})
+  # GCC's -Wmaybe-uninitialized gives false positives inside <regex> and <functional>
+  # once ASan instruments them (GCC documents that sanitizers can cause such warnings).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 # -DHAZE_FUZZ=ON (clang; `make fuzz`): everything instrumented for libFuzzer with ASan and
 # UBSan, and only the fuzz targets built.

@@ -50,12 +50,17 @@ void prepare(const fs::path& dir) {
 }  // namespace
 
 std::string workDir() {
-  static const std::string dir = [] {
-    fs::path d = fs::temp_directory_path() / ("haze_fuzz_" + std::to_string(getpid()));
-    prepare(d);
-    return d.string();
-  }();
-  return dir;
+  // Removed when the process exits normally (a crash leaves it, with the input).
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("haze_fuzz_" + std::to_string(getpid()));
+    Dir() { prepare(path); }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path.string();
 }
 
 void sceneFile(const uint8_t* data, size_t size) {

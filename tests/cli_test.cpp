@@ -224,8 +224,9 @@ TEST(Cli, PhotonMapperTracesNewPhotonsEachTimedPass) {
 #endif
   fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
   fs::path out = tempDir() / "pm_timed.exr", stats = tempDir() / "pm_timed.json";
+  // 4 s: a pass takes 0.5 to 1 s here (more on a loaded machine), so several fit.
   Result r = run("render " + scene.string() + " --integrator photonmapper -D res=16 -D spp=1 -o " +
-                 out.string() + " --time 2 --stats " + stats.string());
+                 out.string() + " --time 4 --stats " + stats.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::string js = slurp(stats);
   std::smatch m;

@@ -64,16 +64,27 @@ TEST(MemoryLimit, AGiantFilmIsRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Writes NAME.obj, a sparse file of `bytes` that starts with one vertex, and NAME.xml,
+// a scene that loads it on line 2. Returns the scene's path, or empty if this file
+// system cannot hold the sparse file.
+fs::path sparseObjScene(const std::string& name, uint64_t bytes) {
+  fs::path obj = dir() / (name + ".obj");
+  { std::ofstream(obj) << "v 0 0 0\n"; }
+  std::error_code ec;
+  fs::resize_file(obj, bytes, ec);
+  if (ec) return {};
+  fs::path sc = dir() / (name + ".xml");
+  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<shape type=\"obj\"><string name=\"filename\" "
+                       "value=\""
+                    << name << ".obj\"/></shape>\n</scene>\n";
+  return sc;
+}
+
 TEST(MemoryLimit, AMeshFileTooLargeToLoadIsRefusedBeforeReading) {
   // A sparse 1 TiB OBJ file: refused from its size, before a byte is read.
+  fs::path sc = sparseObjScene("huge", uint64_t(1) << 40);
+  if (sc.empty()) GTEST_SKIP() << "this file system cannot hold a sparse 1 TiB file";
   fs::path big = dir() / "huge.obj";
-  { std::ofstream(big) << "v 0 0 0\n"; }
-  std::error_code ec;
-  fs::resize_file(big, uint64_t(1) << 40, ec);
-  if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 1 TiB file: " << ec.message();
-  fs::path sc = dir() / "huge.xml";
-  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<shape type=\"obj\"><string name=\"filename\" "
-                       "value=\"huge.obj\"/></shape>\n</scene>\n";
   auto t0 = std::chrono::steady_clock::now();
   auto r = run("info " + sc.string());
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -88,14 +99,9 @@ TEST(MemoryLimit, MaxMemoryBoundsTheMeshesAndGridsLoaded) {
   // A sparse 1 GiB OBJ would load in the memory of most machines, but not under
   // --max-memory 2G (loading takes about four times the file); a sparse .vol whose
   // header claims 4096x4096x2048 floats (128 GiB) is refused before it is allocated.
-  fs::path big = dir() / "big.obj";
-  { std::ofstream(big) << "v 0 0 0\n"; }
-  std::error_code ec;
-  fs::resize_file(big, uint64_t(1) << 30, ec);
-  if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 1 GiB file: " << ec.message();
-  fs::path sc = dir() / "big.xml", out = dir() / "big.exr";
-  std::ofstream(sc) << "<scene version=\"0.6.0\">\n<shape type=\"obj\"><string name=\"filename\" "
-                       "value=\"big.obj\"/></shape>\n</scene>\n";
+  fs::path sc = sparseObjScene("big", uint64_t(1) << 30);
+  if (sc.empty()) GTEST_SKIP() << "this file system cannot hold a sparse 1 GiB file";
+  fs::path big = dir() / "big.obj", out = dir() / "big.exr";
   auto r = run("render " + sc.string() + " --max-memory 2G -o " + out.string());
   fs::remove(big);
   EXPECT_EQ(r.status, 2) << r.err;
@@ -116,6 +122,7 @@ TEST(MemoryLimit, MaxMemoryBoundsTheMeshesAndGridsLoaded) {
     f.write(reinterpret_cast<const char*>(ints), sizeof(ints));
     f.write(reinterpret_cast<const char*>(box), sizeof(box));
   }
+  std::error_code ec;
   fs::resize_file(vol, 48 + 4 * (uint64_t(4096) * 4096 * 2048), ec);
   if (ec) GTEST_SKIP() << "this file system cannot hold a sparse 128 GiB file: " << ec.message();
   std::ofstream(sc) << "<scene version=\"0.6.0\">\n<medium type=\"heterogeneous\" id=\"m\">\n"

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -16,11 +17,26 @@
 
 namespace haze::test {
 
-// A directory of this test process's own, /tmp/haze_<name>_<pid>, made on first use.
+// A directory of this test process's own, /tmp/haze_<name>_<pid>, made on first use and
+// removed when the process exits normally.
 inline std::filesystem::path processTempDir(const std::string& name) {
   namespace fs = std::filesystem;
+  struct Owned {
+    fs::path path;
+    ~Owned() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static std::vector<std::unique_ptr<Owned>> owned;
   fs::path d = fs::temp_directory_path() / ("haze_" + name + "_" + std::to_string(getpid()));
-  fs::create_directories(d);
+  bool mine = false;
+  for (const auto& o : owned) mine = mine || o->path == d;
+  if (!mine) {
+    fs::create_directories(d);
+    owned.push_back(std::make_unique<Owned>());
+    owned.back()->path = d;
+  }
   return d;
 }
 
