@@ -65,6 +65,15 @@ TEST_F(LoaderTest, TruncatedBinaryPly) {
   expectError(path, lineOf("filename"), {"cut.ply", "ends early", "face"});
 }
 
+TEST_F(LoaderTest, PlyElementWithoutPropertiesIsSkippedWhateverItsCount) {
+  // 2^64 - 1 items of nothing: there is nothing to read, so nothing to loop over (a
+  // hang that fuzzing found).
+  std::string ply = kQuadPlyAscii;
+  ply.replace(ply.find("element vertex"), 0, "element nothing 18446744073709551615\n");
+  TriangleMesh m = loadPly(write("empty-element.ply", ply), {});
+  EXPECT_EQ(m.triangleCount(), 2u);
+}
+
 TEST_F(LoaderTest, PlyBadIndexAndAsciiLine) {
   std::string bad = kQuadPlyAscii;
   bad.replace(bad.find("4 0 1 2 3 7"), 11, "4 0 1 2 9 7");

@@ -278,6 +278,9 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
           pidx = int(i);
       if (pidx < 0) fail(where, path, 0, "the 'face' element has no vertex_indices list");
     }
+    // An element without properties holds nothing to read, however many items it
+    // claims (looping over 2^63 empty items was a hang that fuzzing found).
+    if (e.props.empty()) continue;
     std::vector<double> values(e.props.size());
     std::vector<uint32_t> face;
     for (size_t item = 0; item < e.count; ++item) {
