@@ -84,6 +84,21 @@ TEST_F(LoaderTest, PlyBadIndexAndAsciiLine) {
               {fmt::format("bad.ply:{}:", lineIn(bad, "4 0 1 2 9")), "vertex 9"});
 }
 
+TEST_F(LoaderTest, PlyAsciiValueOutOfItsTypeIsAnError) {
+  // The face's list length is a uchar: 300 does not fit, nor does 6e31 (converting that
+  // to a count was undefined behaviour that fuzzing found).
+  for (const char* len : {"300", "60001990900016047592109716275198"}) {
+    std::string bad = kQuadPlyAscii;
+    bad.replace(bad.find("4 0 1 2 3 7"), 1, len);
+    write("range.ply", bad);
+    std::string path =
+        scene("<shape type=\"ply\"><string name=\"filename\" value=\"range.ply\"/></shape>");
+    expectError(path, lineOf("filename"),
+                {fmt::format("range.ply:{}:", lineIn(bad, std::string(len) + " 0 1 2 3")),
+                 "out of the range of its integer type"});
+  }
+}
+
 TEST_F(LoaderTest, ObjOutOfRangeIndex) {
   write("bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 2 7\n");
   std::string path =

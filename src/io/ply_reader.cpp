@@ -58,6 +58,29 @@ size_t sizeOf(PlyType t) {
 
 bool isInteger(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
 
+// Whether an ASCII value fits its declared type (a uchar list length of 6e31 does not:
+// converting it to size_t was undefined behaviour that fuzzing found).
+bool fitsType(PlyType t, double v) {
+  switch (t) {
+    case PlyType::Int8:
+      return v >= -128 && v <= 127;
+    case PlyType::UInt8:
+      return v >= 0 && v <= 255;
+    case PlyType::Int16:
+      return v >= -32768 && v <= 32767;
+    case PlyType::UInt16:
+      return v >= 0 && v <= 65535;
+    case PlyType::Int32:
+      return v >= -2147483648.0 && v <= 2147483647.0;
+    case PlyType::UInt32:
+      return v >= 0 && v <= 4294967295.0;
+    case PlyType::Float32:
+    case PlyType::Float64:
+      return true;
+  }
+  return true;
+}
+
 struct PlyProperty {
   std::string name;
   PlyType type = PlyType::Float32;
@@ -140,7 +163,8 @@ class PlyBody {
     token_ = data_.substr(b, pos_ - b);
     char* end = nullptr;
     out = std::strtod(token_.c_str(), &end);
-    bad = end != token_.c_str() + token_.size() || (isInteger(t) && out != std::floor(out));
+    bad = end != token_.c_str() + token_.size() ||
+          (isInteger(t) && (out != std::floor(out) || !fitsType(t, out)));
     return true;
   }
 
@@ -295,6 +319,9 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
           fail(where, path, body.line(),
                fmt::format("the file ends early, in element '{}' ({} of {})", e.name, item,
                            e.count));
+        if (bad && isInteger(t) && std::isfinite(v) && v == std::floor(v))
+          fail(where, path, body.line(),
+               fmt::format("'{}' is out of the range of its integer type", body.lastToken()));
         if (bad)
           fail(where, path, body.line(),
                fmt::format("'{}' is not a valid {} value", body.lastToken(),
