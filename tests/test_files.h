@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -21,22 +21,16 @@ namespace haze::test {
 // removed when the process exits normally.
 inline std::filesystem::path processTempDir(const std::string& name) {
   namespace fs = std::filesystem;
-  struct Owned {
-    fs::path path;
-    ~Owned() {
+  // The directories this process made; the set outlives its cleaner, made after it.
+  static std::set<fs::path> made;
+  static struct Cleaner {
+    ~Cleaner() {
       std::error_code ec;
-      fs::remove_all(path, ec);
+      for (const fs::path& d : made) fs::remove_all(d, ec);
     }
-  };
-  static std::vector<std::unique_ptr<Owned>> owned;
+  } cleaner;
   fs::path d = fs::temp_directory_path() / ("haze_" + name + "_" + std::to_string(getpid()));
-  bool mine = false;
-  for (const auto& o : owned) mine = mine || o->path == d;
-  if (!mine) {
-    fs::create_directories(d);
-    owned.push_back(std::make_unique<Owned>());
-    owned.back()->path = d;
-  }
+  if (made.insert(d).second) fs::create_directories(d);
   return d;
 }
 

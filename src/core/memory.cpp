@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 
 namespace haze {
@@ -58,6 +59,15 @@ std::string memoryShortfall(uint64_t needBytes) {
   if (needBytes <= left) return {};
   return fmt::format("about {}, more than the {} left of {}", formatBytes(needBytes),
                      formatBytes(left), memoryLimitName());
+}
+
+std::string fileMemoryShortfall(const std::string& path, uint64_t factor) {
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) return {};
+  std::string shortfall = memoryShortfall(factor * size);
+  if (shortfall.empty()) return {};
+  return fmt::format("is {}; loading it needs {}", formatBytes(size), shortfall);
 }
 
 }  // namespace haze

@@ -31,4 +31,8 @@ std::string formatBytes(uint64_t bytes);
 // error message: "about 4.5 GiB, more than the 1.2 GiB left of --max-memory".
 std::string memoryShortfall(uint64_t needBytes);
 
+// The same for a file that takes `factor` times its size to load: empty if it fits (or
+// its size is unknown), else "is 1 GiB; loading it needs about 4 GiB, more than ...".
+std::string fileMemoryShortfall(const std::string& path, uint64_t factor);
+
 }  // namespace haze

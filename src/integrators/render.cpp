@@ -51,8 +51,39 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   bool tty = opt.progress && isatty(fileno(stderr));
+  // Samples [first, first + count) of every pixel into roundSum; false if interrupted
+  // (some tiles were left out).
+  auto renderRound = [&](uint64_t first, int count) {
+    std::fill(roundSum.begin(), roundSum.end(), 0.0);
+    std::atomic<bool> skipped{false};
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 8, 0, w, 8), [&](const auto& r) {
+      if (interrupted()) {
+        skipped = true;
+        return;
+      }
+      for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+        for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+          size_t pix = size_t(y) * size_t(w) + size_t(x);
+          double acc[3] = {0, 0, 0};
+          for (int s = 0; s < count; ++s) {
+            Rng rng(mixSeed(opt.seed, pix, first + uint64_t(s)));
+            Vec2 off = scene.film.filter.sampleOffset(rng);
+            Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
+            Color L = integrator.Li(scene, ray, rng);
+            if (!L.isFinite()) {
+              nonFinite.fetch_add(1, std::memory_order_relaxed);
+              continue;
+            }
+            for (int c = 0; c < 3; ++c) acc[c] += L[c];
+          }
+          for (int c = 0; c < 3; ++c) roundSum[3 * pix + size_t(c)] = acc[c];
+        }
+    });
+    return !skipped;
+  };
   int64_t pass = 0, samples = 0, passesKept = 0;
   bool warned = false;
+  stats.interrupted = false;
   for (; pass < maxPasses && !stats.interrupted; ++pass) {
     if (pass > 0) {
       if (interrupted()) {
@@ -70,39 +101,14 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
     }
     const uint64_t passFirst = uint64_t(pass) * uint64_t(perPass);
     for (int round = 0; round < perPass; round += kRoundSamples) {
-      const int roundEnd = std::min(perPass, round + kRoundSamples);
-      std::fill(roundSum.begin(), roundSum.end(), 0.0);
-      std::atomic<bool> skipped{false};
-      tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 8, 0, w, 8), [&](const auto& r) {
-        if (interrupted()) {
-          skipped = true;
-          return;
-        }
-        for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-          for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-            size_t pix = size_t(y) * size_t(w) + size_t(x);
-            double acc[3] = {0, 0, 0};
-            for (int s = round; s < roundEnd; ++s) {
-              Rng rng(mixSeed(opt.seed, pix, passFirst + uint64_t(s)));
-              Vec2 off = scene.film.filter.sampleOffset(rng);
-              Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
-              Color L = integrator.Li(scene, ray, rng);
-              if (!L.isFinite()) {
-                nonFinite.fetch_add(1, std::memory_order_relaxed);
-                continue;
-              }
-              for (int c = 0; c < 3; ++c) acc[c] += L[c];
-            }
-            for (int c = 0; c < 3; ++c) roundSum[3 * pix + size_t(c)] = acc[c];
-          }
-      });
-      if (skipped) {  // some tiles were left out: drop the round
+      const int count = std::min(kRoundSamples, perPass - round);
+      if (!renderRound(passFirst + uint64_t(round), count)) {  // drop the round
         stats.interrupted = true;
         break;
       }
       for (size_t i = 0; i < sum.size(); ++i) sum[i] += roundSum[i];
       if (round == 0) ++passesKept;
-      samples += roundEnd - round;
+      samples += count;
       const double t = elapsed();
       // Projected from the first two seconds, past the start-up's slow samples.
       if (!warned && targetSpp > 0 && t >= kProjectAfterSeconds) {
@@ -110,9 +116,9 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
         const double projected = t / double(samples) * double(targetSpp);
         if (projected > kLongRenderSeconds)
           logWarning(
-              fmt::format("{} samples per pixel at this speed ({:.3g} s for the first {} samples) "
-                          "take about {}; "
-                          "Ctrl-C stops the render and writes the samples finished",
+              fmt::format("{} samples per pixel at this speed ({:.3g} s for the first {} "
+                          "samples) take about {}; Ctrl-C stops the render and writes the "
+                          "samples finished",
                           targetSpp, t, samples, duration(projected)));
       }
       if (tty) {

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -39,14 +38,8 @@ std::string readFile(const std::string& path, const SourceLoc& where) {
   if (!in) fail(where, path, 0, fmt::format("cannot open mesh file: {}", std::strerror(errno)));
   // Loading holds the text, the parser's arrays, the mesh and its BVH: about four times
   // the file. Refuse at once what could not fit, rather than run out of memory.
-  std::error_code ec;
-  const uint64_t size = std::filesystem::file_size(path, ec);
-  if (!ec) {
-    std::string shortfall = memoryShortfall(4 * size);
-    if (!shortfall.empty())
-      fail(where, path, 0,
-           fmt::format("the mesh file is {}; loading it needs {}", formatBytes(size), shortfall));
-  }
+  std::string shortfall = fileMemoryShortfall(path, 4);
+  if (!shortfall.empty()) fail(where, path, 0, "the mesh file " + shortfall);
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) fail(where, path, 0, "cannot read mesh file");

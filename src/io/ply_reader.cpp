@@ -58,7 +58,7 @@ size_t sizeOf(PlyType t) {
 
 bool isInteger(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
 
-// Whether an ASCII value fits its declared type (a uchar list length of 6e31 does not:
+// Whether a value fits its declared type (an ASCII uchar list length of 6e31 does not:
 // converting it to size_t was undefined behaviour that fuzzing found).
 bool fitsType(PlyType t, double v) {
   switch (t) {
@@ -164,7 +164,7 @@ class PlyBody {
     char* end = nullptr;
     out = std::strtod(token_.c_str(), &end);
     bad = end != token_.c_str() + token_.size() ||
-          (isInteger(t) && (out != std::floor(out) || !fitsType(t, out)));
+          (isInteger(t) && (!std::isfinite(out) || out != std::floor(out)));
     return true;
   }
 
@@ -319,13 +319,13 @@ TriangleMesh loadPly(const std::string& path, const SourceLoc& where) {
           fail(where, path, body.line(),
                fmt::format("the file ends early, in element '{}' ({} of {})", e.name, item,
                            e.count));
-        if (bad && isInteger(t) && std::isfinite(v) && v == std::floor(v))
-          fail(where, path, body.line(),
-               fmt::format("'{}' is out of the range of its integer type", body.lastToken()));
         if (bad)
           fail(where, path, body.line(),
                fmt::format("'{}' is not a valid {} value", body.lastToken(),
                            isInteger(t) ? "integer" : "number"));
+        if (!fitsType(t, v))
+          fail(where, path, body.line(),
+               fmt::format("'{}' is out of the range of its integer type", body.lastToken()));
         return v;
       };
       for (size_t p = 0; p < e.props.size(); ++p) {

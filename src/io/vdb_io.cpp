@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <mutex>
 
 #include "core/memory.h"
@@ -127,14 +126,8 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
                                             VdbLookup lookup) {
   initOpenVdb();
   // The grid in memory is at least as large as the file (more if it is compressed).
-  std::error_code ec;
-  const uint64_t size = std::filesystem::file_size(path, ec);
-  if (!ec) {
-    std::string shortfall = memoryShortfall(size);
-    if (!shortfall.empty())
-      throwInput(at, "OpenVDB file '{}' is {}; loading it needs {}", path, formatBytes(size),
-                 shortfall);
-  }
+  std::string shortfall = fileMemoryShortfall(path, 1);
+  if (!shortfall.empty()) throwInput(at, "OpenVDB file '{}' {}", path, shortfall);
   openvdb::GridBase::Ptr base;
   std::vector<std::string> names;
   try {
