@@ -129,8 +129,8 @@ TEST_F(LoaderTest, NonFiniteAndNegativeValues) {
       {"'reflectance'", "[0, 1]"});
   expectBodyError("<spectrum name=\"x\" value=\"1\"/>", "spectrum", {"at scene level"});
   expectBodyError(
-      "<bsdf type=\"diffuse\">\n<spectrum name=\"reflectance\" value=\"400:0.1, 700:0.2\"/></bsdf>",
-      "400:", {"wavelength:value spectra are not supported"});
+      "<bsdf type=\"diffuse\">\n<spectrum name=\"reflectance\" value=\"700:0.1, 400:0.2\"/></bsdf>",
+      "700:", {"reflectance", "wavelengths must increase"});
 }
 
 TEST_F(LoaderTest, IorMustBePositive) {

@@ -2,8 +2,10 @@
 // from the scene file's <integrator> parameters.
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,9 +50,13 @@ class Integrator {
   }
   // A flag that SIGINT sets: long work inside a pass (photon tracing) stops early.
   void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
+  // The end of a --time budget: long work inside a pass stops there, keeping what it
+  // finished (none: no budget).
+  void setDeadline(std::optional<std::chrono::steady_clock::time_point> t) { deadline_ = t; }
 
  protected:
   const std::atomic<bool>* interrupt_ = nullptr;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 // Builds the integrator named by props.pluginType(); unknown names or parameters throw

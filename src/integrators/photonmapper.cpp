@@ -122,6 +122,12 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
   if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
   s.interrupt = interrupt_;
+  if (deadline_) {
+    // Tracing may take half the time left: the maps' build (about half as long as the
+    // tracing of their photons, measured) and one sample per pixel still have to fit.
+    const auto now = std::chrono::steady_clock::now();
+    s.deadline = now + (*deadline_ - now) / 2;
+  }
   // The last pass's photons and beams go first: they would double the peak memory.
   photons_ = PhotonTracingResult();
   beams_.reset();
@@ -132,7 +138,13 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   emitted_ += photons_.emittedPaths;
   traceSeconds_ += photons_.traceSeconds;
   buildSeconds_ += photons_.buildSeconds;
-  if (pass == 0) {
+  if (photons_.cut && pass == 0)
+    logWarning(fmt::format(
+        "photonmapper: --time ran out while tracing the first pass's photons; it renders with "
+        "the {} photon paths traced (maps: {} global, {} caustic, {} volume photons)",
+        photons_.emittedPaths, photons_.maps[kGlobalMap].size(), photons_.maps[kCausticMap].size(),
+        photons_.maps[kVolumeMap].size()));
+  if (pass == 0 && !photons_.cut) {
     for (int m = 0; m < kMapKinds; ++m) {
       if (s.wanted[m] == 0 || photons_.full[m]) continue;
       if (photons_.maps[m].empty())

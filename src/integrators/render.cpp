@@ -84,6 +84,10 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   int64_t pass = 0, samples = 0, passesKept = 0;
   bool warned = false;
   stats.interrupted = false;
+  if (timed)
+    integrator.setDeadline(start + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(opt.timeLimit)));
+  double secondsPerSample = 0;  // in the last round (timed renders size rounds by it)
   for (; pass < maxPasses && !stats.interrupted; ++pass) {
     if (pass > 0) {
       if (interrupted()) {
@@ -100,15 +104,32 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       break;
     }
     const uint64_t passFirst = uint64_t(pass) * uint64_t(perPass);
-    for (int round = 0; round < perPass; round += kRoundSamples) {
-      const int count = std::min(kRoundSamples, perPass - round);
+    bool passKept = false, timeUp = false;
+    for (int round = 0; round < perPass;) {
+      int count = std::min(kRoundSamples, perPass - round);
+      if (timed) {
+        // The first round takes one sample per pixel to measure the speed; later ones
+        // as many as end within the budget at the last round's speed (none if even one
+        // does not). The image needs no particular rounds: samples are seeded by index.
+        const double left = opt.timeLimit - elapsed();
+        const double fit = samples == 0 ? 1.0 : left / std::max(secondsPerSample, 1e-9);
+        if (fit < 1) {
+          timeUp = true;
+          break;
+        }
+        count = int(std::min<double>(count, fit));
+      }
+      const double roundStart = elapsed();
       if (!renderRound(passFirst + uint64_t(round), count)) {  // drop the round
         stats.interrupted = true;
         break;
       }
+      secondsPerSample = (elapsed() - roundStart) / count;
       for (size_t i = 0; i < sum.size(); ++i) sum[i] += roundSum[i];
-      if (round == 0) ++passesKept;
+      passesKept += !passKept;
+      passKept = true;
       samples += count;
+      round += count;
       const double t = elapsed();
       // Projected from the first two seconds, past the start-up's slow samples.
       if (!warned && targetSpp > 0 && t >= kProjectAfterSeconds) {
@@ -135,6 +156,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
         std::fflush(stderr);
       }
     }
+    if (timeUp) break;
   }
   if (tty) std::fprintf(stderr, "\n");
   stats.passes = passesKept;

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/spectrum.h"
+
 namespace haze::xml {
 
 int File::lineOf(ptrdiff_t offset) const {
@@ -89,30 +91,40 @@ std::string Attributes::require(const Node& n, const char* name) const {
 }
 
 std::string Attributes::substitute(const std::string& value, const SourceLoc& loc) const {
-  auto isStart = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-  auto isPart = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  std::string out;
-  for (size_t i = 0; i < value.size(); ++i) {
-    if (value[i] != '$' || i + 1 >= value.size() || !isStart(value[i + 1])) {
-      out += value[i];
-      continue;
+  if (value.find('$') == std::string::npos) return value;
+  // As Mitsuba 0.6's scene handler: every known key, longest first, is replaced
+  // wherever "$key" occurs as a plain substring (so "$ab" in "$abc" is replaced when ab
+  // is defined and abc is not); -D values win over <default>s. The search goes on after
+  // the inserted text, so a value that contains its own "$key" cannot loop.
+  std::vector<const std::pair<const std::string, std::string>*> keys;
+  for (const auto& kv : defines_) keys.push_back(&kv);
+  for (const auto& kv : defaults_)
+    if (!defines_.count(kv.first)) keys.push_back(&kv);
+  std::sort(keys.begin(), keys.end(), [](const auto* a, const auto* b) {
+    if (a->first.size() != b->first.size()) return a->first.size() > b->first.size();
+    return a->first > b->first;
+  });
+  std::string out = value;
+  for (const auto* kv : keys) {
+    const std::string pattern = "$" + kv->first;
+    for (size_t pos = out.find(pattern); pos != std::string::npos;
+         pos = out.find(pattern, pos + kv->second.size())) {
+      out.replace(pos, pattern.size(), kv->second);
     }
-    size_t j = i + 1;
-    while (j < value.size() && isPart(value[j])) ++j;
-    std::string key = value.substr(i + 1, j - i - 1);
-    auto d = defines_.find(key);
-    auto f = defaults_.find(key);
-    if (d != defines_.end()) {
-      out += d->second;
-    } else if (f != defaults_.end()) {
-      out += f->second;
-    } else {
-      throwInput(loc,
-                 "undefined parameter ${} (give it with -D {}=VALUE or <default name=\"{}\" "
-                 "value=\"...\"/>)",
-                 key, key, key);
-    }
-    i = j - 1;
+  }
+  // A '$' left over is an undefined parameter (Mitsuba lets it stand in a value with a
+  // '[', as in its texture expressions).
+  size_t d = out.find('$');
+  if (d != std::string::npos && out.find('[') == std::string::npos) {
+    size_t j = d + 1;
+    while (j < out.size() && (std::isalnum(static_cast<unsigned char>(out[j])) || out[j] == '_'))
+      ++j;
+    std::string key = out.substr(d + 1, j - d - 1);
+    if (key.empty()) throwInput(loc, "'{}' has a '$' that names no parameter", value);
+    throwInput(loc,
+               "undefined parameter ${} (give it with -D {}=VALUE or <default name=\"{}\" "
+               "value=\"...\"/>)",
+               key, key, key);
   }
   return out;
 }
@@ -281,7 +293,7 @@ Transform readTransform(const Attributes& attrs, const Node& n) {
       float angle = float(parseNumber(attrs.require(op, "angle"), op.loc(), "<rotate> angle"));
       if (!(length(axis) > 0)) throwInput(op.loc(), "<rotate>: the axis is the zero vector");
       t = Transform::rotate(axis, angle);
-    } else if (e == "lookat") {
+    } else if (e == "lookat" || e == "lookAt") {  // Mitsuba 0.6 registers both spellings
       t = readLookAt(attrs, op);
     } else if (e == "matrix") {
       attrs.check(op, {"value"});
@@ -305,13 +317,84 @@ Transform readTransform(const Attributes& attrs, const Node& n) {
   return result;
 }
 
+// <spectrum>: one value (grey), three (r, g, b), wavelength:value pairs, or a .spd file
+// of "wavelength value" lines, as Mitsuba 0.6 reads them in RGB mode.
+std::vector<SpectrumSample> spectrumSamples(
+    const std::vector<std::pair<std::string, std::string>>& pairs, const SourceLoc& loc,
+    const std::string& what) {
+  std::vector<SpectrumSample> out;
+  for (const auto& [l, v] : pairs) {
+    SpectrumSample p{parseNumber(l, loc, what + " wavelength"), parseNumber(v, loc, what)};
+    if (!out.empty() && !(p.wavelength > out.back().wavelength))
+      throwInput(loc, "{}: wavelengths must increase ({} after {})", what, p.wavelength,
+                 out.back().wavelength);
+    out.push_back(p);
+  }
+  return out;
+}
+
+Color readSpectrum(const Attributes& attrs, const Node& n, const std::string& what) {
+  auto file = attrs.get(n, "filename");
+  auto v = attrs.get(n, "value");
+  if (file && v) throwInput(n.loc(), "{}: give either value or filename, not both", what);
+  if (!file && !v) throwInput(n.loc(), "<spectrum> needs a 'value' or 'filename' attribute");
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (file) {
+    if (attrs.get(n, "intent"))
+      throwInput(n.loc(), "{}: intent cannot be given with a spectrum file", what);
+    auto path = resolvePath(*file, n.file->path);
+    if (!path) throwInput(n.loc(), "{}: spectrum file '{}' not found", what, *file);
+    std::ifstream in(*path);
+    if (!in) throwInput(n.loc(), "{}: cannot read spectrum file '{}'", what, *path);
+    // Blank lines and '#' comments are skipped; reading ends at the first line that is
+    // not two numbers (Mitsuba stops there too).
+    std::string line;
+    while (std::getline(in, line)) {
+      std::string t = trim(line);
+      if (t.empty() || t[0] == '#') continue;
+      std::istringstream ls(t);
+      std::string l, val;
+      auto isNumber = [](const std::string& x) {
+        char* end = nullptr;
+        std::strtod(x.c_str(), &end);
+        return !x.empty() && end == x.c_str() + x.size();
+      };
+      if (!(ls >> l >> val) || !isNumber(l) || !isNumber(val)) break;
+      pairs.emplace_back(l, val);
+    }
+    if (pairs.empty()) throwInput(n.loc(), "{}: spectrum file '{}' has no samples", what, *path);
+  } else if (v->find(':') != std::string::npos) {
+    if (attrs.get(n, "intent"))
+      throwInput(n.loc(), "{}: intent cannot be given with wavelength:value pairs", what);
+    size_t i = 0;
+    const std::string& t = *v;
+    while (i < t.size()) {
+      while (i < t.size() && std::strchr(", \t\r\n", t[i])) ++i;
+      size_t b = i;
+      while (i < t.size() && !std::strchr(", \t\r\n", t[i])) ++i;
+      if (i == b) continue;
+      std::string tok = t.substr(b, i - b);
+      size_t c = tok.find(':');
+      if (c == std::string::npos || tok.find(':', c + 1) != std::string::npos)
+        throwInput(n.loc(), "{}: '{}' is not wavelength:value", what, tok);
+      pairs.emplace_back(tok.substr(0, c), tok.substr(c + 1));
+    }
+    if (pairs.size() < 2)
+      throwInput(n.loc(), "{}: a wavelength:value spectrum needs at least two samples", what);
+  } else {
+    return colorFromList(parseNumberList(*v, n.loc(), what), n, what, *v);
+  }
+  std::vector<SpectrumSample> samples = spectrumSamples(pairs, n.loc(), what);
+  for (const auto& p : samples)
+    if (!(p.wavelength > 0)) throwInput(n.loc(), "{}: wavelengths must be > 0 nm", what);
+  return spectrumToRGB(samples);
+}
+
 }  // namespace
 
 void readProperty(const Attributes& attrs, const Node& n, Params& params) {
   using K = Properties::Kind;
   std::string e = n.name();
-  if (e == "blackbody")
-    throwInput(n.loc(), "<blackbody> spectra are not supported; give rgb values");
   if (e == "animation") throwInput(n.loc(), "animated transforms are not supported");
   std::string name = attrs.require(n, "name");
   if (name.empty()) throwInput(n.loc(), "<{}>: the name is empty", e);
@@ -364,15 +447,21 @@ void readProperty(const Attributes& attrs, const Node& n, Params& params) {
   } else if (e == "spectrum") {
     attrs.check(n, {"name", "value", "intent", "filename"});
     checkIntent(attrs, n);
-    if (attrs.get(n, "filename"))
-      throwInput(n.loc(), "{}: spectrum files are not supported; give rgb values", what);
-    std::string v = attrs.require(n, "value");
-    if (v.find(':') != std::string::npos)
-      throwInput(n.loc(),
-                 "{}: wavelength:value spectra are not supported; give one value or \"r, g, b\"",
-                 what);
     kind = K::Color;
-    value = colorFromList(parseNumberList(v, n.loc(), what), n, what, v);
+    value = readSpectrum(attrs, n, what);
+    noChildren(n);
+  } else if (e == "blackbody") {
+    attrs.check(n, {"name", "temperature", "scale"});
+    std::string t = trim(attrs.require(n, "temperature"));
+    if (!t.empty() && (t.back() == 'K' || t.back() == 'k')) t.pop_back();  // "6504K"
+    double kelvin = parseNumber(t, n.loc(), what + " temperature");
+    if (!(kelvin > 0))
+      throwInput(n.loc(), "{}: the temperature must be > 0 K, got {}", what, kelvin);
+    double scale = 1;
+    if (auto sc = attrs.get(n, "scale")) scale = parseNumber(*sc, n.loc(), what + " scale");
+    if (!(scale >= 0)) throwInput(n.loc(), "{}: the scale must be >= 0, got {}", what, scale);
+    kind = K::Color;
+    value = blackbodyToRGB(kelvin, scale);
     noChildren(n);
   } else if (e == "point" || e == "vector") {
     attrs.check(n, {"name", "value", "x", "y", "z"});

@@ -168,7 +168,8 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
 
   auto allDone = [&] { return std::all_of(done.begin(), done.end(), [](bool d) { return d; }); };
   auto interrupted = [&] { return settings.interrupt && settings.interrupt->load(); };
-  while (emitter.hasLights() && !allDone() && next < maxPaths) {
+  auto pastDeadline = [&] { return settings.deadline && Clock::now() >= *settings.deadline; };
+  while (emitter.hasLights() && !allDone() && next < maxPaths && !result.cut) {
     // The round is sized from the fill rates so far, for the map that will fill first, so that no
     // map collects much more than it still needs (the batch's photons are held until merged): the
     // peak memory stays near one copy of the maps. Which paths a map takes does not
@@ -193,6 +194,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       std::array<std::vector<Photon>, kMapKinds> photons;
       std::array<std::vector<uint32_t>, kMapKinds> pathEnd;  // photons after each path
       uint64_t guardHits = 0;
+      bool traced = false;  // false: skipped at an interrupt or the deadline
     };
     std::vector<ChunkOut> outs(nChunks);
     const uint64_t base = next;
@@ -201,8 +203,9 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
     PhotonTracerSettings round = settings;
     for (int m = 0; m < kMapKinds; ++m)
       if (done[m]) round.wanted[m] = 0;
+    const bool mayCut = base > 0;  // the first round always runs whole
     tbb::parallel_for(uint64_t(0), nChunks, [&](uint64_t c) {
-      if (interrupted()) return;
+      if (interrupted() || (mayCut && pastDeadline())) return;
       ChunkOut& o = outs[c];
       uint64_t first = base + c * chunk, last = std::min(base + nPaths, first + chunk);
       PhotonPathOutput path;
@@ -216,10 +219,18 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
           o.pathEnd[m].push_back(uint32_t(o.photons[m].size()));
         }
       }
+      o.traced = true;
     });
-    // Merge in path order: a map takes whole paths until it holds its count.
+    // Merge in path order: a map takes whole paths until it holds its count. At the
+    // deadline, the paths end before the first chunk that was skipped.
+    next = base + nPaths;
     for (uint64_t c = 0; c < nChunks; ++c) {
       uint64_t first = base + c * chunk;
+      if (!outs[c].traced) {
+        next = first;
+        result.cut = !interrupted() && !allDone();
+        break;
+      }
       for (int m = 0; m < kMapKinds; ++m) {
         if (done[m]) continue;
         const auto& ph = outs[c].photons[m];
@@ -240,7 +251,6 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       result.guardHits += outs[c].guardHits;
       outs[c] = ChunkOut();
     }
-    next = base + nPaths;
     if (interrupted()) {
       result.interrupted = true;
       break;
@@ -262,7 +272,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
   for (int m = 0; m < kMapKinds; ++m) {
     if (settings.wanted[m] > 0 && !result.full[m]) {
       result.paths[m] = next;
-      result.capped = true;
+      result.capped = !result.cut;
     }
   }
   // Divide by the number of paths each map was traced from.

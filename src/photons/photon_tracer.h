@@ -3,7 +3,9 @@
 #pragma once
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "photons/photon_map.h"
@@ -30,6 +32,10 @@ struct PhotonTracerSettings {
   // Set (by SIGINT): tracing stops after the current batch of paths and the result is
   // marked interrupted (its maps are incomplete: the caller drops the pass).
   const std::atomic<bool>* interrupt = nullptr;
+  // --time: past this moment tracing stops after the paths in progress (but not before
+  // its first round) and keeps whole paths, divided by the number traced: the maps are
+  // complete for that many paths, only smaller than asked.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 struct PhotonTracingResult {
@@ -42,6 +48,7 @@ struct PhotonTracingResult {
   double traceSeconds = 0, buildSeconds = 0;
   bool capped = false;       // stopped at maxPaths with some map not full
   bool interrupted = false;  // settings.interrupt was set: the maps are incomplete
+  bool cut = false;          // stopped at settings.deadline with some map not full
   uint64_t guardHits = 0;    // paths cut at the 2^16-event cap (never, in sane scenes)
 };
 
