@@ -103,10 +103,6 @@ INSTANTIATE_TEST_SUITE_P(
                 2, "shaep"},
         BadCase{"unknown_type", "<scene version=\"0.6.0\">\n<shape type=\"cubee\"/>\n</scene>\n", 2,
                 "cube"},
-        BadCase{"unknown_param",
-                "<scene version=\"0.6.0\">\n<bsdf type=\"diffuse\">\n<rgb name=\"reflectanse\" "
-                "value=\"0.5\"/>\n</bsdf>\n</scene>\n",
-                3, "reflectance"},
         BadCase{"negative_sigma",
                 "<scene version=\"0.6.0\">\n<medium type=\"homogeneous\">\n<rgb name=\"sigmaS\" "
                 "value=\"-1\"/>\n<rgb name=\"sigmaA\" value=\"0.1\"/>\n</medium>\n</scene>\n",

@@ -47,11 +47,12 @@ TEST_F(LoaderTest, UnknownAndUnsupportedPluginTypes) {
                   "<texture", {"textures are not supported yet"});
 }
 
+// With --strict; without, the same names are warnings (mitsuba_compat_test.cpp).
 TEST_F(LoaderTest, UnknownParameterWithSuggestion) {
   expectBodyError("<shape type=\"sphere\">\n  <float name=\"radus\" value=\"2\"/>\n</shape>",
-                  "radus", {"unknown parameter 'radus'", "'radius'"});
+                  "radus", {"unknown parameter 'radus'", "'radius'"}, {true});
   expectBodyError("<emitter type=\"spot\">\n<float name=\"cutoffangle\" value=\"2\"/></emitter>",
-                  "cutoffangle", {"'cutoffangle'", "'cutoffAngle'"});
+                  "cutoffangle", {"'cutoffangle'", "'cutoffAngle'"}, {true});
 }
 
 TEST_F(LoaderTest, WrongValueType) {

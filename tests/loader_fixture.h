@@ -58,9 +58,9 @@ class LoaderTest : public ::testing::Test {
   // loadScene(path) must fail with "errorFile:line: ..." (errorFile: path unless given).
   void expectError(const std::string& path, int line, const std::vector<std::string>& needles,
                    const std::map<std::string, std::string>& defines = {},
-                   const std::string& errorFile = "") {
+                   const std::string& errorFile = "", const LoadOptions& options = {}) {
     try {
-      loadScene(path, defines);
+      loadScene(path, defines, options);
       ADD_FAILURE() << "no error; expected one at " << path << ":" << line;
     } catch (const InputError& e) {
       std::string msg = e.what();
@@ -73,9 +73,23 @@ class LoaderTest : public ::testing::Test {
   }
   // The same for a one-element body: the error is at the line of `marker`.
   void expectBodyError(const std::string& body, const std::string& marker,
-                       const std::vector<std::string>& needles) {
+                       const std::vector<std::string>& needles, const LoadOptions& options = {}) {
     std::string path = scene(body);
-    expectError(path, lineOf(marker), needles);
+    expectError(path, lineOf(marker), needles, {}, "", options);
+  }
+  // Loads `body` (which must load) and returns what it wrote on stderr: the warnings.
+  std::string warningsOf(const std::string& body,
+                         const std::map<std::string, std::string>& defines = {}) {
+    std::string path = scene(body);
+    ::testing::internal::CaptureStderr();
+    try {
+      loadScene(path, defines);
+    } catch (const InputError& e) {
+      ::testing::internal::GetCapturedStderr();
+      ADD_FAILURE() << "unexpected error: " << e.what();
+      return "";
+    }
+    return ::testing::internal::GetCapturedStderr();
   }
 
   fs::path dir_;

@@ -3,6 +3,8 @@
 // written for it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "loader_fixture.h"
 
 namespace haze {
@@ -49,6 +51,62 @@ TEST_F(LoaderTest, SubstitutionAsMitsubaDoesIt) {
   EXPECT_EQ(s->sampleCount, 20);
   std::string path = scene(withTag("lookat"));
   expectError(path, lineOf("$fov"), {"undefined parameter $fov"}, {{"spp", "1"}});
+}
+
+// A parameter haze does not know is one warning at its line ("did you mean" when a
+// known name is close), and the scene loads, as in Mitsuba; Mitsuba's parameters that
+// haze does not need are warnings that say why. --strict makes both errors.
+TEST_F(LoaderTest, UnknownParametersWarnAndLoad) {
+  std::string body =
+      "<integrator type=\"volpath\">\n  <integer name=\"version\" value=\"2\"/>\n"
+      "  <integer name=\"maxDepht\" value=\"4\"/>\n</integrator>\n"
+      "<medium type=\"homogeneous\" id=\"m\">\n  <rgb name=\"sigmaS\" value=\"1\"/>\n"
+      "  <rgb name=\"sigmaA\" value=\"1\"/>\n"
+      "  <string name=\"strategy\" value=\"maximum\"/>\n</medium>";
+  std::string err = warningsOf(body);
+  std::string path = (dir_ / "scene.xml").string();
+  EXPECT_NE(err.find(fmt::format("{}:{}: <integrator type=\"volpath\">: unknown parameter "
+                                 "'version'",
+                                 path, lineOf("name=\"version\""))),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("'maxDepht' (did you mean 'maxDepth'?)"), std::string::npos) << err;
+  EXPECT_NE(err.find(fmt::format("{}:{}: <medium type=\"homogeneous\">: parameter 'strategy' is "
+                                 "ignored (haze samples distances",
+                                 path, lineOf("strategy"))),
+            std::string::npos)
+      << err;
+  // One line each.
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 4) << err;  // + the default camera's
+  // --strict: an error at the first one's line.
+  expectError(scene(body), lineOf("name=\"version\""), {"unknown parameter 'version'"}, {}, "", {true});
+}
+
+// Wrong types, out-of-range values and refused parameters stay errors without --strict.
+TEST_F(LoaderTest, RefusedParametersStayErrors) {
+  expectBodyError(
+      "<medium type=\"homogeneous\">\n<float name=\"densityMultiplier\" value=\"2\"/>"
+      "<float name=\"sigmaT\" value=\"1\"/><float name=\"albedo\" value=\"1\"/></medium>",
+      "densityMultiplier", {"'densityMultiplier'", "renamed 'scale'"});
+  expectBodyError("<shape type=\"sphere\">\n<string name=\"radius\" value=\"2\"/></shape>",
+                  "radius", {"'radius'", "must be a float"});
+}
+
+// Mitsuba's diffuse reads diffuseReflectance before reflectance; a g on a homogeneous
+// medium scales sigmaS by 1 - g (Mitsuba's similarity relation).
+TEST_F(LoaderTest, DiffuseReflectanceAliasAndMediumG) {
+  auto s =
+      loadScene(scene("<bsdf type=\"diffuse\" id=\"b\"><rgb name=\"diffuseReflectance\" "
+                      "value=\"0.25\"/></bsdf>"));
+  ASSERT_EQ(s->bsdfs.size(), 1u);
+  Color f = s->bsdfs[0]->eval({0, 0, 1}, {0, 0, 1}, TransportMode::Radiance);
+  EXPECT_NEAR(f.g, 0.25f / kPi, 1e-6f);
+  s =
+      loadScene(scene("<medium type=\"homogeneous\" id=\"m\"><float name=\"sigmaS\" value=\"2\"/>"
+                      "<float name=\"sigmaA\" value=\"1\"/><float name=\"g\" value=\"0.5\"/>"
+                      "</medium>"));
+  ASSERT_EQ(s->media.size(), 1u);
+  EXPECT_NEAR(s->media[0]->maxSigmaT(), 2.0f, 1e-6f);  // 2 (1 - 0.5) + 1
 }
 
 }  // namespace

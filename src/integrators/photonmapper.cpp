@@ -40,8 +40,6 @@ PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props) {
   biweight_ = props.getEnum("volumeKernel", "constant", {"constant", "biweight"}) == "biweight";
   alpha_ = props.getFloatInRange("alpha", 0.5f, 0, 1, true);
   beamQueryName_ = props.getEnum("beamQuery", "bvh", {"bvh", "embree"});
-  props.ignore({"granularity"}, "haze sizes its photon batches itself");
-  props.ignore({"maxSpecularDepth"}, "specular chains end by maxDepth and Russian roulette");
   props.checkAllUsed();
 }
 
@@ -122,8 +120,9 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
   if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
   s.interrupt = interrupt_;
-  if (deadline_) {
-    // Tracing may take half the time left: the maps' build (about half as long as the
+  if (deadline_ && pass == 0) {
+    // Later passes start only when they are expected to fit. The first one's tracing may
+    // take half the time left: the maps' build (about half as long as the
     // tracing of their photons, measured) and one sample per pixel still have to fit.
     const auto now = std::chrono::steady_clock::now();
     s.deadline = now + (*deadline_ - now) / 2;

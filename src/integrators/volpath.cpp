@@ -11,7 +11,6 @@ VolPathIntegrator::VolPathIntegrator(const Properties& props) {
   maxDepth_ = props.getIntInRange("maxDepth", -1, -1, 1 << 20);
   rrDepth_ = props.getIntInRange("rrDepth", 5, 1, 1 << 20);
   hideEmitters_ = props.getBool("hideEmitters", false);
-  props.ignore({"strictNormals"}, "haze always uses the geometric normal for the side test");
   props.checkAllUsed();
 }
 

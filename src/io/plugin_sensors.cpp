@@ -45,8 +45,6 @@ void Builder::buildSensor(PluginSpec& s, Object& o) {
   const Medium* medium = nullptr;
   if (Child* m = takeOne(s, "medium")) medium = m->obj->medium.get();
 
-  p.ignore({"shutterOpen", "shutterClose"}, "haze renders no motion");
-  p.ignore({"focusDistance"}, "a pinhole camera has no focus");
   Transform toWorld = p.getTransform("toWorld", Transform());
   float nearClip = p.getFloatInRange("nearClip", 1e-2f, 0.0f, 1e30f, true, false);
   float farClip = p.getFloat("farClip", 1e4f);
@@ -92,15 +90,6 @@ void Builder::buildFilm(PluginSpec& s, Object& o) {
     p.fail("height", fmt::format("gives {} x {}: absurd film size (at most {} pixels)",
                                  o.film.width, o.film.height, kMaxFilmPixels));
   o.film.ldr = s.type == "ldrfilm";
-  const char* why = "haze chooses the output format from the file name";
-  p.ignore({"banner", "pixelFormat", "fileFormat", "highQualityEdges"}, why);
-  p.ignore({"cropOffsetX", "cropOffsetY", "cropWidth", "cropHeight"},
-           "haze renders the whole film");
-  if (s.type == "hdrfilm")
-    p.ignore({"componentFormat", "attachLog"}, why);
-  else
-    p.ignore({"tonemapMethod", "gamma", "exposure", "key", "burn"},
-             "PNG output is sRGB-encoded as is");
   if (Child* f = takeOne(s, "rfilter")) o.film.filter = f->obj->filter;
 }
 
@@ -120,7 +109,6 @@ void Builder::buildRFilter(PluginSpec& s, Object& o) {
   } else {
     logWarning(fmt::format("{}: rfilter '{}' is not supported; using a gaussian (stddev 0.5)",
                            s.loc.str(), s.type));
-    for (const auto& [name, value] : p.entries()) p.declare(name);
   }
   o.filter = f;
 }
@@ -131,8 +119,6 @@ void Builder::buildSampler(PluginSpec& s, Object& o) {
   if (s.type != "independent") {
     logWarning(fmt::format("{}: sampler '{}' is treated as 'independent' (with its sampleCount)",
                            s.loc.str(), s.type));
-    p.declare("scramble");
-    p.declare("dimension");
   }
 }
 

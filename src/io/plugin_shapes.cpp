@@ -73,12 +73,7 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
           p.fail("shapeIndex", "is not supported: haze loads every object of the file as one mesh");
         if (p.getBool("flipTexCoords", true))
           for (auto& uv : mesh.uvs) uv.y = 1.0f - uv.y;
-        p.ignore({"collapse"}, "haze always merges the file's objects into one mesh");
-        p.ignore({"loadMaterials"}, "materials come from the scene file");
-      } else {
-        p.ignore({"srgb"}, "vertex colours are not read");
       }
-      p.ignore({"maxSmoothAngle"}, "normals are used as given, or smoothed over all angles");
       if (faceNormals)
         mesh.normals.clear();
       else if (mesh.normals.empty())

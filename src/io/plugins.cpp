@@ -189,11 +189,10 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
     buildRFilter(s, *o);
   else if (e == "sampler")
     buildSampler(s, *o);
-  else if (e == "integrator")
-    o->integrator = s.params.props;  // names checked by the integrator
-  else
+  else if (e != "integrator")
     throwInput(s.loc, "<{}> is not supported", e);
-  if (e != "integrator") s.params.props.checkAllUsed();
+  s.params.props.checkAllUsed(e == "integrator");
+  if (e == "integrator") o->integrator = s.params.props;  // the rest read by the integrator
   for (const auto& c : s.children)
     if (!c.used)
       throwInput(c.loc, "<{} type=\"{}\"> cannot contain {}", s.element, s.type, childDesc(c));
@@ -204,7 +203,9 @@ void Builder::buildBsdf(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
   std::shared_ptr<BSDF> b;
   if (s.type == "diffuse") {
-    b = std::make_shared<DiffuseBSDF>(getColorInRange(p, "reflectance", Color(0.5f), 0, 1));
+    // Mitsuba's diffuse reads diffuseReflectance when given, else reflectance.
+    const char* name = p.has("diffuseReflectance") ? "diffuseReflectance" : "reflectance";
+    b = std::make_shared<DiffuseBSDF>(getColorInRange(p, name, Color(0.5f), 0, 1));
   } else if (s.type == "dielectric" || s.type == "thindielectric") {
     float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
     Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
@@ -294,8 +295,6 @@ void Builder::buildVolume(PluginSpec& s, Object& o) {
     o.volume = readVdbVolume(*path, p.getString("grid", "density"), toWorld, at);
     return;
   }
-  p.ignore({"sendData"}, "haze keeps every volume in memory");
-  p.ignore({"min", "max"}, "haze takes the grid's box from the file");
   o.volume = std::make_shared<GridVolume>(readVol(*path, at), toWorld, name);
 }
 
@@ -329,7 +328,6 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   check(*albedo, "albedo", 1.0f);
   float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
   p.getEnum("method", "woodcock", {"woodcock", "simpson"});
-  p.ignore({"stepSize"}, "haze samples heterogeneous media by delta and ratio tracking");
   auto m = std::make_shared<HeterogeneousMedium>(density, albedo, scale);
   if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
   m->id = s.id;
@@ -368,6 +366,9 @@ void Builder::buildMedium(PluginSpec& s, Object& o) {
                "<medium type=\"homogeneous\"> needs sigmaS and sigmaA, or sigmaT and albedo");
   }
   float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
+  // Mitsuba's Medium takes a g of the medium itself as a similarity relation: the
+  // scattering coefficient becomes sigmaS (1 - g) (the phase function stays as given).
+  sigmaS = sigmaS * (1.0f - p.getFloatInRange("g", 0.0f, -1.0f, 1.0f, true, true));
   auto m = std::make_shared<HomogeneousMedium>(sigmaA * scale, sigmaS * scale);
   if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
   m->id = s.id;
@@ -377,7 +378,6 @@ void Builder::buildMedium(PluginSpec& s, Object& o) {
 
 void Builder::buildEmitter(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
-  p.declare("samplingWeight");  // Mitsuba's light selection weight: haze picks by power
   std::shared_ptr<Light> light;
   if (s.type == "point") {
     if (p.has("position") && p.has("toWorld"))

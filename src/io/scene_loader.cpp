@@ -24,8 +24,9 @@ using xml::suggestion;
 
 class Loader {
  public:
-  Loader(Scene& scene, const std::map<std::string, std::string>& defines)
-      : attrs_(defines), builder_(scene) {}
+  Loader(Scene& scene, const std::map<std::string, std::string>& defines,
+         const LoadOptions& options)
+      : attrs_(defines), builder_(scene), options_(options) {}
 
   void loadRoot(const std::string& path) { loadFile(path, SourceLoc{}); }
   void finish() { builder_.finish(); }
@@ -49,6 +50,7 @@ class Loader {
   std::vector<std::unique_ptr<xml::File>> files_;
   std::vector<std::pair<std::string, std::string>> includeStack_;  // (canonical, shown)
   std::map<std::string, IdEntry> ids_;
+  LoadOptions options_;
 };
 
 std::string canonical(const std::string& path) {
@@ -176,6 +178,8 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
     spec.id = *id;
   }
   spec.params.props = Properties(e, spec.type, spec.loc);
+  spec.params.props.setPlugin(findPlugin(e, spec.type));
+  spec.params.props.setStrict(options_.strict);
 
   static const std::vector<std::string> allowed = [] {
     std::vector<std::string> v = loader::pluginElements();
@@ -217,11 +221,12 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
 }  // namespace
 
 std::unique_ptr<Scene> loadScene(const std::string& path,
-                                 const std::map<std::string, std::string>& defines) {
+                                 const std::map<std::string, std::string>& defines,
+                                 const LoadOptions& options) {
   auto scene = std::make_unique<Scene>();
   scene->sourceFile = path;
   {
-    Loader loader(*scene, defines);
+    Loader loader(*scene, defines, options);
     loader.loadRoot(path);
     loader.finish();
   }

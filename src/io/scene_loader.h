@@ -13,7 +13,13 @@ namespace haze {
 // precedence over the file's <default> values for $name substitution. Throws
 // InputError ("FILE:LINE: what is wrong") on any bad input. Calls scene->finalize()
 // at the end.
+struct LoadOptions {
+  // Parameters haze does not read (unknown, or ignored with a reason) are errors, not
+  // warnings.
+  bool strict = false;
+};
 std::unique_ptr<Scene> loadScene(const std::string& path,
-                                 const std::map<std::string, std::string>& defines = {});
+                                 const std::map<std::string, std::string>& defines = {},
+                                 const LoadOptions& options = {});
 
 }  // namespace haze

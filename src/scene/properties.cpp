@@ -206,24 +206,47 @@ std::string Properties::getEnum(const std::string& name, const std::string& def,
   return v;
 }
 
-void Properties::ignore(const std::vector<std::string>& names, const std::string& why) const {
-  for (const auto& n : names) {
-    queried_.insert(n);
-    if (values_.count(n))
-      logWarning(fmt::format("{}: {} parameter '{}' is ignored ({})", locOf(n).str(), pluginName(),
-                             n, why));
-  }
+bool Properties::rename(const std::string& from, const std::string& to) {
+  auto it = values_.find(from);
+  if (it == values_.end() || values_.count(to)) return false;
+  values_[to] = it->second;
+  values_.erase(it);
+  std::replace(order_.begin(), order_.end(), from, to);
+  return true;
 }
 
-void Properties::checkAllUsed() const {
+void Properties::alias(const std::string& from, const std::string& to) {
+  queried_.insert(from);
+  auto it = values_.find(from);
+  if (it == values_.end() || values_.count(to)) return;
+  values_[to] = it->second;
+  order_.push_back(to);
+}
+
+void Properties::checkAllUsed(bool atLoad) const {
   for (const auto& n : order_) {
     if (queried_.count(n)) continue;
-    std::vector<std::string> allowed(queried_.begin(), queried_.end());
-    std::string near = nearestName(n, allowed);
-    std::string list = allowed.empty() ? "none" : fmt::format("{}", fmt::join(allowed, ", "));
-    throw InputError(locOf(n),
-                     fmt::format("{}: unknown parameter '{}'{}; allowed: {}", pluginName(), n,
-                                 near.empty() ? "" : " (did you mean '" + near + "'?)", list));
+    const SourceLoc loc = locOf(n);
+    const ParamInfo* info = plugin_ ? plugin_->find(n) : nullptr;
+    if (info && info->use == ParamUse::Used) continue;  // read only in other settings
+    if (info && info->use == ParamUse::Refused) fail(n, "is not supported: " + info->meaning);
+    std::string msg;
+    if (info) {
+      msg = fmt::format("{}: parameter '{}' is ignored ({})", pluginName(), n, info->meaning);
+    } else {
+      std::vector<std::string> allowed(queried_.begin(), queried_.end());
+      if (plugin_)
+        for (const auto& p : plugin_->params)
+          if (p.use != ParamUse::Child && !queried_.count(p.name)) allowed.push_back(p.name);
+      std::string near = nearestName(n, allowed);
+      msg = fmt::format("{}: unknown parameter '{}'{}", pluginName(), n,
+                        near.empty() ? "" : " (did you mean '" + near + "'?)");
+    }
+    if (atLoad) queried_.insert(n);  // reported now, not again by the integrator
+    const bool commandLine = loc.line == 0 && loc.file.rfind("-P ", 0) == 0;
+    if (strict_ || commandLine)
+      throw InputError(loc, msg + (info ? " (an error with --strict)" : ""));
+    logWarning(fmt::format("{}: {}{}", loc.str(), msg, info ? "" : "; haze ignores it"));
   }
 }
 

@@ -12,6 +12,7 @@
 #include "core/color.h"
 #include "core/error.h"
 #include "core/transform.h"
+#include "scene/plugin_table.h"
 
 namespace haze {
 
@@ -60,10 +61,22 @@ class Properties {
   std::string getEnum(const std::string& name, const std::string& def,
                       const std::vector<std::string>& allowed) const;
 
-  // Mitsuba parameters haze accepts and ignores: a one-line warning each if present.
-  void ignore(const std::vector<std::string>& names, const std::string& why) const;
-  // Throws for the first parameter nobody asked for.
-  void checkAllUsed() const;
+  // The plugin's parameter table (plugin_table.h), which checkAllUsed() consults.
+  void setPlugin(const PluginInfo* info) { plugin_ = info; }
+  // Strict: a parameter haze does not read is an error instead of a warning.
+  void setStrict(bool strict) { strict_ = strict; }
+  bool strict() const { return strict_; }
+  // The parameters nobody asked for: those the table marks ignored get a warning with
+  // its reason, refused ones an error; unknown names a warning ("did you mean"). Strict,
+  // or given on the command line (-P), every one is an error.
+  // atLoad (the integrator's parameters, checked when the scene loads, before an
+  // integrator reads them): names the table marks used are left for the integrator, the
+  // others reported now and not again.
+  void checkAllUsed(bool atLoad = false) const;
+  // Renames a parameter (its value and place kept); false if `from` is not there.
+  bool rename(const std::string& from, const std::string& to);
+  // Gives `to` the value of `from` unless `to` is set.
+  void alias(const std::string& from, const std::string& to);
 
   // Every (name, value as text) pair, for `haze info`.
   std::vector<std::pair<std::string, std::string>> entries() const;
@@ -82,6 +95,8 @@ class Properties {
   std::map<std::string, Entry> values_;
   std::vector<std::string> order_;
   mutable std::set<std::string> queried_;
+  const PluginInfo* plugin_ = nullptr;
+  bool strict_ = false;
 };
 
 // The closest name to `name` among `candidates` by edit distance, or "" if none is close.

@@ -16,11 +16,12 @@ struct CommandLine::Impl {
   RenderArgs r;
   std::vector<std::string> defines, infoDefines, infoParams;
   std::string infoScene, infoIntegrator;
+  bool infoStrict = false, pluginsMarkdown = false;
   DiffArgs diffArgs;
   ConvertArgs convertArgs;
   SmokeArgs smokeArgs;
   CLI::App *render = nullptr, *info = nullptr, *diff = nullptr, *convert = nullptr,
-           *smoke = nullptr;
+           *smoke = nullptr, *plugins = nullptr;
   Impl();
 };
 
@@ -44,12 +45,19 @@ CommandLine::Impl::Impl() {
                      "refuse renders estimated to need more (e.g. 4G, 512M; default: the "
                      "available memory less a margin)");
   render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
+  render->add_flag("--strict", r.strict,
+                   "parameters haze does not read are errors (default: warnings)");
 
   info = app.add_subcommand("info", "print what a scene file loads");
   info->add_option("scene", infoScene, "scene file")->required();
   info->add_option("-D", infoDefines, "define $name (name=value)");
   info->add_option("--integrator", infoIntegrator, "replace the scene's integrator");
   info->add_option("-P,--param", infoParams, "set an integrator parameter (name=value)");
+  info->add_flag("--strict", infoStrict, "parameters haze does not read are errors");
+
+  plugins =
+      app.add_subcommand("plugins", "list every Mitsuba plugin and parameter, with haze's status");
+  plugins->add_flag("--markdown", pluginsMarkdown, "as the Markdown of docs/scene-format.md");
 
   diff = app.add_subcommand("diff", "compare an image with a reference (RMSE, relMSE, bias)");
   diff->add_option("image", diffArgs.image, "image to judge")->required();
@@ -103,7 +111,8 @@ int CommandLine::run() {
     if (*c.convert) return runConvert(c.convertArgs);
     std::map<std::string, std::string> defs;
     for (const auto& d : c.infoDefines) addDefine(defs, d);
-    return runInfo(c.infoScene, defs, c.infoIntegrator, c.infoParams);
+    if (*c.plugins) return runPlugins(c.pluginsMarkdown);
+    return runInfo(c.infoScene, defs, c.infoIntegrator, c.infoParams, c.infoStrict);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

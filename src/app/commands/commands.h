@@ -22,6 +22,7 @@ struct RenderArgs {
   std::string statsFile;
   std::string maxMemory;  // empty: available memory less a margin
   bool quiet = false;
+  bool strict = false;  // parameters haze does not read are errors
 };
 
 struct DiffArgs {
@@ -48,7 +49,10 @@ struct SmokeArgs {
 int runSmoke(const SmokeArgs& args);
 // integrator: replaces the scene's integrator when not empty.
 int runInfo(const std::string& scene, const std::map<std::string, std::string>& defines,
-            const std::string& integrator, const std::vector<std::string>& params);
+            const std::string& integrator, const std::vector<std::string>& params, bool strict);
+// The plugin table (scene/plugin_table.h): plain text, or the Markdown of
+// docs/scene-format.md.
+int runPlugins(bool markdown);
 // Prints the error figures of args.image against args.reference; throws InputError on an
 // unreadable image, a size mismatch or an unwritable JSON file.
 int runDiff(const DiffArgs& args);

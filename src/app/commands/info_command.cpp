@@ -7,8 +7,9 @@
 namespace haze {
 
 int runInfo(const std::string& path, const std::map<std::string, std::string>& defines,
-            const std::string& integratorName, const std::vector<std::string>& params) {
-  std::unique_ptr<Scene> scene = loadScene(path, defines);
+            const std::string& integratorName, const std::vector<std::string>& params,
+            bool strict) {
+  std::unique_ptr<Scene> scene = loadScene(path, defines, {strict});
   if (!integratorName.empty())
     scene->integrator = Properties("integrator", integratorName, {"haze", 0});
   applyIntegratorParams(scene->integrator, params);

@@ -110,7 +110,7 @@ int runRender(const RenderArgs& args) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
 
   auto t0 = Clock::now();
-  std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines);
+  std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines, {args.strict});
   if (!args.integrator.empty())
     scene->integrator = Properties("integrator", args.integrator, {"haze", 0});
   applyIntegratorParams(scene->integrator, args.params);
