@@ -279,8 +279,8 @@ TEST_F(LoaderTest, StructuralErrors) {
                   {"unknown attribute 'nam'", "'name'"});
   expectBodyError("<emitter type=\"point\">\n<point name=\"position\" value=\"1, 2\"/></emitter>",
                   "position", {"three numbers"});
-  std::string path = write("v2.xml", "<scene version=\"2.1.0\">\n</scene>\n");
-  expectError(path, 1, {"Mitsuba 2.1.0"});
+  std::string path = write("v4.xml", "<scene version=\"4.0.0\">\n</scene>\n");
+  expectError(path, 1, {"scene version 4.0.0", "0.3-0.6, 2 and 3"});
   path = write("root.xml", "<shape type=\"cube\"/>\n");
   expectError(path, 1, {"expected <scene>"});
 }

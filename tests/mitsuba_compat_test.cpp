@@ -79,7 +79,8 @@ TEST_F(LoaderTest, UnknownParametersWarnAndLoad) {
   // One line each.
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 4) << err;  // + the default camera's
   // --strict: an error at the first one's line.
-  expectError(scene(body), lineOf("name=\"version\""), {"unknown parameter 'version'"}, {}, "", {true});
+  expectError(scene(body), lineOf("name=\"version\""), {"unknown parameter 'version'"}, {}, "",
+              {true});
 }
 
 // Wrong types, out-of-range values and refused parameters stay errors without --strict.

@@ -215,7 +215,8 @@ void Builder::buildBsdf(PluginSpec& s, Object& o) {
     else
       b = std::make_shared<ThinDielectricBSDF>(eta, r, t);
   } else if (s.type == "conductor") {
-    std::string material = p.getString("material", "Cu");
+    // Mitsuba 3's conductor is a perfect mirror by default, 0.6's copper.
+    std::string material = p.getString("material", s.mitsuba3 ? "none" : "Cu");
     Color eta, k;
     bool mirror = false;
     std::string lower = material;
@@ -275,7 +276,8 @@ void Builder::buildPhase(PluginSpec& s, Object& o) {
   if (s.type == "isotropic") {
     o.phase = std::make_shared<IsotropicPhase>();
   } else {
-    float g = s.params.props.getFloatInRange("g", 0.0f, -1.0f, 1.0f, true, true);
+    const float def = s.mitsuba3 ? 0.8f : 0.0f;  // Mitsuba 3's hg defaults to g = 0.8
+    float g = s.params.props.getFloatInRange("g", def, -1.0f, 1.0f, true, true);
     o.phase = std::make_shared<HenyeyGreenstein>(g);
   }
 }
@@ -295,7 +297,22 @@ void Builder::buildVolume(PluginSpec& s, Object& o) {
     o.volume = readVdbVolume(*path, p.getString("grid", "density"), toWorld, at);
     return;
   }
-  o.volume = std::make_shared<GridVolume>(readVol(*path, at), toWorld, name);
+  GridData grid = readVol(*path, at);
+  // Mitsuba 3 places a grid in the unit cube (times to_world) unless use_grid_bbox.
+  if (s.mitsuba3 && !p.getBool("use_grid_bbox", false)) grid.box = Bounds3{Vec3(0.0f), Vec3(1.0f)};
+  p.declare("use_grid_bbox");
+  // A simulator's rounding leaves densities a little below 0: up to 1% of the largest
+  // value they become 0, with a warning; more negative ones stay an error (the medium
+  // refuses them).
+  float lo = kInfinity, hi = -kInfinity;
+  for (float v : grid.values) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (lo < 0 && lo >= -0.01f * std::max(hi, 0.0f)) {
+    size_t n = 0;
+    for (float& v : grid.values) n += v < 0 ? (v = 0, 1) : 0;
+    logWarning(fmt::format("{}: volume file '{}': {} values below 0 (the lowest {}) are taken as 0",
+                           at.str(), name, n, lo));
+  }
+  o.volume = std::make_shared<GridVolume>(std::move(grid), toWorld, name);
 }
 
 void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
@@ -314,18 +331,26 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   }
   if (!density)
     throwInput(s.loc, "<medium type=\"heterogeneous\"> needs a volume named \"density\"");
-  if (!albedo) albedo = std::make_shared<ConstVolume>(Color(1.0f));
+  // Mitsuba 3 also takes the albedo as a value, and defaults it to 0.75 (0.6: 1).
+  if (!albedo && p.has("albedo"))
+    albedo = std::make_shared<ConstVolume>(getColorInRange(p, "albedo", Color(1.0f), 0, 1));
+  if (!albedo) albedo = std::make_shared<ConstVolume>(Color(s.mitsuba3 ? 0.75f : 1.0f));
+  if (density->channels() > 1)
+    logWarning(
+        fmt::format("{}: the density volume ({}) has {} channels; haze uses the first "
+                    "(Mitsuba 0.6 refuses such a grid)",
+                    s.loc.str(), density->describe(), density->channels()));
   // Densities must be >= 0 and albedos in [0, 1], at every stored value.
-  auto check = [&](const Volume& v, const char* what, float hi) {
+  auto check = [&](const Volume& v, const char* what, float hi, const char* rule) {
     auto [lo, top] = v.valueRange();
     if (!(lo >= 0 && top <= hi))
       throwInput(s.loc,
-                 "<medium type=\"heterogeneous\">: the {} volume ({}) has values in [{}, {}], "
-                 "outside [0, {}]",
-                 what, v.describe(), lo, top, hi);
+                 "<medium type=\"heterogeneous\">: the {} volume ({}) has values in [{}, {}]; "
+                 "{}",
+                 what, v.describe(), lo, top, rule);
   };
-  check(*density, "density", kInfinity);
-  check(*albedo, "albedo", 1.0f);
+  check(*density, "density", kInfinity, "a density must be >= 0");
+  check(*albedo, "albedo", 1.0f, "an albedo must be in [0, 1]");
   float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
   p.getEnum("method", "woodcock", {"woodcock", "simpson"});
   auto m = std::make_shared<HeterogeneousMedium>(density, albedo, scale);
@@ -345,6 +370,11 @@ void Builder::buildMedium(PluginSpec& s, Object& o) {
     p.fail("material",
            "names a medium material: named medium materials are not supported; "
            "give sigmaS/sigmaA");
+  if (s.mitsuba3 && !p.has("sigmaS") && !p.has("sigmaA")) {
+    // Mitsuba 3's homogeneous: sigma_t defaults to 1 and albedo to 0.75.
+    if (!p.has("sigmaT")) s.params.props.replace("sigmaT", Properties::Kind::Float, 1.0, s.loc);
+    if (!p.has("albedo")) s.params.props.replace("albedo", Properties::Kind::Float, 0.75, s.loc);
+  }
   bool hs = p.has("sigmaS"), ha = p.has("sigmaA"), ht = p.has("sigmaT"), hal = p.has("albedo");
   if ((hs || ha) && (ht || hal)) {
     std::string second = ht ? "sigmaT" : "albedo";

@@ -49,6 +49,7 @@ struct PluginSpec {
   SourceLoc loc;
   xml::Params params;
   std::vector<Child> children;
+  bool mitsuba3 = false;  // from a Mitsuba 2/3 file (names already mapped to 0.6's)
 };
 
 // The plugin elements the loader knows.

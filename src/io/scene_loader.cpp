@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "io/plugins.h"
 #include "io/xml_parse.h"
+#include "scene/plugin_table.h"
 
 namespace haze {
 
@@ -51,7 +52,32 @@ class Loader {
   std::vector<std::pair<std::string, std::string>> includeStack_;  // (canonical, shown)
   std::map<std::string, IdEntry> ids_;
   LoadOptions options_;
+  bool mitsuba3_ = false;  // the file being read is a Mitsuba 2/3 scene
 };
+
+// A Mitsuba 2/3 plugin's parameter and child names to 0.6's: each name that is the
+// Mitsuba 3 spelling of a parameter in the plugin's table becomes that parameter.
+void toMitsuba06Names(PluginSpec& spec) {
+  spec.mitsuba3 = true;
+  const PluginInfo* info = findPlugin(spec.element, spec.type);
+  if (!info) return;
+  auto map = [&](const std::string& name) -> std::string {
+    for (const ParamInfo& p : info->params)
+      if (!p.mitsuba3Only && mitsuba3NameOf(p) == name) return p.name;
+    return name;
+  };
+  for (const auto& [name, value] : spec.params.props.entries()) {
+    std::string old = map(name);
+    if (old == name || !spec.params.props.rename(name, old)) continue;
+    auto k = spec.params.kinds.find(name);
+    if (k != spec.params.kinds.end()) {
+      spec.params.kinds[old] = k->second;
+      spec.params.kinds.erase(name);
+    }
+  }
+  for (Child& c : spec.children)
+    if (!c.name.empty()) c.name = map(c.name);
+}
 
 std::string canonical(const std::string& path) {
   std::error_code ec;
@@ -73,12 +99,20 @@ void Loader::loadFile(const std::string& path, const SourceLoc& from) {
   if (r.name() != "scene")
     throwInput(r.loc(), "the root element is <{}>; expected <scene>", r.name());
   attrs_.check(r, {"version"});
+  // Mitsuba 2 and 3 files: their snake_case names are mapped to 0.6's by the plugin
+  // table (Mitsuba 3's own upgrade rule, in reverse), with Mitsuba 3's defaults.
+  bool mitsuba3 = false;
   if (auto v = attrs_.get(r, "version")) {
-    if (v->rfind("2.", 0) == 0 || v->rfind("3.", 0) == 0)
-      throwInput(r.loc(), "this is a Mitsuba {} scene; haze reads Mitsuba 0.6 scenes", *v);
+    int major = std::atoi(v->c_str());
+    if (major >= 4)
+      throwInput(r.loc(), "scene version {}: haze reads Mitsuba 0.3-0.6, 2 and 3 scenes", *v);
+    mitsuba3 = major >= 2;
   }
   includeStack_.emplace_back(canonical(path), path);
+  const bool outer = mitsuba3_;
+  mitsuba3_ = mitsuba3;
   sceneChildren(r);
+  mitsuba3_ = outer;
   includeStack_.pop_back();
 }
 
@@ -213,6 +247,7 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
       unknownElement(cn, fmt::format("<{}>", e), allowed);
     }
   }
+  if (mitsuba3_) toMitsuba06Names(spec);
   std::shared_ptr<Object> obj = builder_.build(spec);
   if (!spec.id.empty()) ids_[spec.id] = {obj, spec.loc};
   return obj;

@@ -28,6 +28,7 @@ class Volume {
   virtual std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const = 0;
   // Grid points across bounds() on each axis (1 for a constant): sizes the majorant grid.
   virtual std::array<int, 3> resolution() const { return {1, 1, 1}; }
+  virtual int channels() const { return 1; }
   virtual std::string describe() const = 0;
 };
 
@@ -75,6 +76,7 @@ class GridVolume final : public Volume {
   Color lookupColor(const Vec3& p) const override;
   float maxFloat() const override { return max_; }
   std::pair<float, float> valueRange() const override;
+  int channels() const override { return d_.channels; }
   Bounds3 bounds() const override { return worldBounds_; }
   std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const override;
   std::array<int, 3> resolution() const override { return {d_.nx, d_.ny, d_.nz}; }
