@@ -128,7 +128,6 @@ TEST_F(LoaderTest, NonFiniteAndNegativeValues) {
   expectBodyError(
       "<bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" value=\"0.5, 1.2, 0.5\"/></bsdf>", "1.2",
       {"'reflectance'", "[0, 1]"});
-  expectBodyError("<spectrum name=\"x\" value=\"1\"/>", "spectrum", {"at scene level"});
   expectBodyError(
       "<bsdf type=\"diffuse\">\n<spectrum name=\"reflectance\" value=\"700:0.1, 400:0.2\"/></bsdf>",
       "700:", {"reflectance", "wavelengths must increase"});
@@ -256,8 +255,10 @@ TEST_F(LoaderTest, IncludeMissingAndMalformed) {
 }
 
 TEST_F(LoaderTest, StructuralErrors) {
-  expectBodyError("<integrator type=\"volpath\">\n<integrator type=\"path\"/></integrator>",
-                  "\"path\"", {"nested integrators are not supported"});
+  expectBodyError(
+      "<integrator type=\"volpath\">\n<integrator type=\"path\"/>\n"
+      "<integrator type=\"bdpt\"/></integrator>",
+      "bdpt", {"more than one <integrator>"});
   expectBodyError("<emitter type=\"area\">\n<rgb name=\"radiance\" value=\"1\"/></emitter>",
                   "<emitter", {"area emitters must be nested in a shape"});
   expectBodyError("<shape type=\"cube\">\n<emitter type=\"point\"/></shape>", "<emitter",

@@ -80,7 +80,10 @@ class LoaderTest : public ::testing::Test {
   // Loads `body` (which must load) and returns what it wrote on stderr: the warnings.
   std::string warningsOf(const std::string& body,
                          const std::map<std::string, std::string>& defines = {}) {
-    std::string path = scene(body);
+    return warningsOfFile(scene(body), defines);
+  }
+  std::string warningsOfFile(const std::string& path,
+                             const std::map<std::string, std::string>& defines = {}) {
     ::testing::internal::CaptureStderr();
     try {
       loadScene(path, defines);

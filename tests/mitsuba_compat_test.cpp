@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "integrators/integrator.h"
+#include "io/vol_io.h"
 #include "loader_fixture.h"
 
 namespace haze {
@@ -108,6 +110,167 @@ TEST_F(LoaderTest, DiffuseReflectanceAliasAndMediumG) {
                       "</medium>"));
   ASSERT_EQ(s->media.size(), 1u);
   EXPECT_NEAR(s->media[0]->maxSigmaT(), 2.0f, 1e-6f);  // 2 (1 - 0.5) + 1
+}
+
+// A Mitsuba 3 scene: snake_case names mapped to 0.6's, Mitsuba 3's defaults; it renders
+// what the same scene written for 0.6 renders.
+const char* kMitsuba3 = R"(<scene version="3.0.0">
+  <integrator type="volpath"><integer name="max_depth" value="7"/></integrator>
+  <sensor type="perspective">
+    <float name="fov" value="35"/>
+    <transform name="to_world"><lookat origin="0, 1, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <sampler type="independent"><integer name="sample_count" value="9"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="12"/><integer name="height" value="10"/></film>
+  </sensor>
+  <shape type="sphere">
+    <ref id="light"/>
+    <float name="radius" value="0.5"/>
+  </shape>
+  <shape type="cube">
+    <bsdf type="dielectric"><float name="int_ior" value="1.33"/></bsdf>
+    <medium type="homogeneous" name="interior"><rgb name="sigma_t" value="2"/></medium>
+  </shape>
+  <medium type="homogeneous" id="fog">
+    <phase type="hg"/>
+  </medium>
+  <emitter type="area" id="light"><rgb name="radiance" value="3"/></emitter>
+</scene>
+)";
+
+TEST_F(LoaderTest, Mitsuba3SceneLoads) {
+  auto s = loadScene(write("m3.xml", kMitsuba3));
+  EXPECT_EQ(s->sampleCount, 9);
+  EXPECT_EQ(s->film.width, 12);
+  auto integrator = makeIntegrator(s->integrator);
+  bool depth = false;
+  for (const auto& [n, v] : integrator->parameters()) depth |= n == "maxDepth" && v == "7";
+  EXPECT_TRUE(depth);
+  // The area emitter, referenced before its definition, lights the sphere: one light.
+  ASSERT_EQ(s->lights.size(), 1u);
+  ASSERT_EQ(s->media.size(), 2u);
+  // sigma_t 2 with Mitsuba 3's default albedo 0.75; a medium with neither: 1 and 0.75.
+  EXPECT_EQ(s->media[0]->sigmaT({0, 0, 0}), Color(2.0f));
+  EXPECT_EQ(s->media[1]->sigmaT({0, 0, 0}), Color(1.0f));
+  auto* hg = dynamic_cast<const HenyeyGreenstein*>(&s->media[1]->phase());
+  ASSERT_NE(hg, nullptr);
+  EXPECT_FLOAT_EQ(hg->g(), 0.8f);  // Mitsuba 3's default
+  // The camera is the one the 0.6 names give.
+  std::string v06 = kMitsuba3;
+  for (auto [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"3.0.0", "0.6.0"}, {"to_world", "toWorld"}, {"sample_count", "sampleCount"}})
+    v06.replace(v06.find(a), a.size(), b);
+  std::string sensor =
+      v06.substr(v06.find("<sensor"), v06.find("</sensor>") + 9 - v06.find("<sensor"));
+  auto t = loadScene(write("m06.xml", "<scene version=\"0.6.0\">\n" + sensor + "\n</scene>\n"));
+  Ray a = s->camera->generateRay({3.5f, 2.5f}), b = t->camera->generateRay({3.5f, 2.5f});
+  EXPECT_EQ(a.o, b.o);
+  EXPECT_EQ(a.d, b.d);
+}
+
+// Integrators haze lacks render with the one that converges to the same image; a
+// wrapper renders the integrator inside it.
+TEST_F(LoaderTest, ForeignIntegratorsAreSubstituted) {
+  struct Case {
+    const char* xml;
+    const char* name;
+    const char* param;  // "name = value" that haze's integrator must show
+  } cases[] = {
+      {"<integrator type=\"path\"><integer name=\"maxDepth\" value=\"4\"/></integrator>", "volpath",
+       "maxDepth=4"},
+      {"<integrator type=\"direct\"><integer name=\"shadingSamples\" value=\"4\"/></integrator>",
+       "volpath", "maxDepth=2"},
+      {"<integrator type=\"sppm\"><integer name=\"photonCount\" value=\"1234\"/></integrator>",
+       "photonmapper", "volumePhotons=1234"},
+      {"<integrator type=\"vrl\"><integer name=\"beams\" value=\"1\"/></integrator>", "volpath",
+       "maxDepth=-1"},
+      {"<integrator type=\"adaptive\"><float name=\"maxError\" value=\"0.1\"/>"
+       "<integrator type=\"volpath\"><integer name=\"maxDepth\" value=\"3\"/></integrator>"
+       "</integrator>",
+       "volpath", "maxDepth=3"},
+  };
+  for (const Case& c : cases) {
+    ::testing::internal::CaptureStderr();
+    auto s = loadScene(scene(c.xml));
+    auto integrator = makeIntegrator(s->integrator);
+    std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(integrator->name(), c.name) << c.xml;
+    std::string shown;
+    for (const auto& [n, v] : integrator->parameters()) shown += n + "=" + v + " ";
+    EXPECT_NE(shown.find(c.param), std::string::npos) << c.xml << ": " << shown;
+    EXPECT_NE(err.find("haze"), std::string::npos) << c.xml << ": no warning";
+  }
+  // --strict: a name haze does not know is an error.
+  expectBodyError("<integrator type=\"vrl\"/>", "vrl", {"unknown integrator type 'vrl'"}, {true});
+}
+
+// Grid densities a little below 0 (a simulator's rounding) clamp to 0 with one warning
+// giving the minimum; far below 0 they stay an error, which gives the rule.
+TEST_F(LoaderTest, SlightlyNegativeDensitiesClampToZero) {
+  GridData g;
+  g.nx = g.ny = g.nz = 2;
+  g.box = Bounds3{Vec3(0.0f), Vec3(1.0f)};
+  g.values = {1, 0.5f, -0.004f, 0, 0.25f, 1, 0.75f, 0.5f};
+  writeVol((dir_ / "a.vol").string(), g);
+  std::string err = warningsOfFile(densityFileScene("gridvolume", "a.vol"));
+  EXPECT_NE(err.find("1 values below 0 (the lowest -0.004) are taken as 0"), std::string::npos)
+      << err;
+  g.values[2] = -0.5f;
+  writeVol((dir_ / "a.vol").string(), g);
+  expectError(densityFileScene("gridvolume", "a.vol"), 3, {"a density must be >= 0"});
+  // Three channels: the first is the density, with a warning.
+  g.channels = 3;
+  g.values.assign(24, 0.5f);
+  writeVol((dir_ / "a.vol").string(), g);
+  err = warningsOfFile(densityFileScene("gridvolume", "a.vol"));
+  EXPECT_NE(err.find("has 3 channels; haze uses the first"), std::string::npos) << err;
+}
+
+// Mitsuba 0.3 files as Mitsuba's upgrade (upgrade_0.4.0.xsl) reads them: <camera> and
+// <luminaire> are <sensor> and <emitter>, a luminaire's intensity is its radiance or
+// irradiance, exrfilm is hdrfilm, and the camera's x is mirrored; mapSmallerSide (default
+// true) is fovAxis smaller.
+TEST_F(LoaderTest, Mitsuba03FilesAreUpgraded) {
+  const char* v03 = R"(<scene version="0.3.0">
+  <camera type="perspective">
+    <float name="fov" value="40"/>
+    <transform name="toWorld"><lookAt origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <film type="exrfilm"><integer name="width" value="16"/><integer name="height" value="8"/></film>
+  </camera>
+  <shape type="rectangle"><luminaire type="area"><rgb name="intensity" value="2"/></luminaire></shape>
+  <luminaire type="directional"><vector name="direction" x="0" y="-1" z="0"/><rgb name="intensity" value="3"/></luminaire>
+</scene>
+)";
+  const char* v06 = R"(<scene version="0.6.0">
+  <sensor type="perspective">
+    <float name="fov" value="40"/><string name="fovAxis" value="smaller"/>
+    <transform name="toWorld"><scale x="-1"/><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="8"/></film>
+  </sensor>
+  <shape type="rectangle"><emitter type="area"><rgb name="radiance" value="2"/></emitter></shape>
+  <emitter type="directional"><vector name="direction" x="0" y="-1" z="0"/><rgb name="irradiance" value="3"/></emitter>
+</scene>
+)";
+  ::testing::internal::CaptureStderr();
+  auto a = loadScene(write("v03.xml", v03));
+  std::string err = ::testing::internal::GetCapturedStderr();
+  auto b = loadScene(write("v06.xml", v06));
+  EXPECT_EQ(err.find("warning: " + (dir_ / "v03.xml").string() + ":"), std::string::npos) << err;
+  ASSERT_EQ(a->lights.size(), 2u);
+  ASSERT_EQ(b->lights.size(), 2u);
+  EXPECT_EQ(a->film.width, 16);
+  for (Vec2 px : {Vec2{1.5f, 2.5f}, Vec2{14.5f, 6.5f}}) {
+    Ray ra = a->camera->generateRay(px), rb = b->camera->generateRay(px);
+    EXPECT_EQ(ra.o, rb.o);
+    EXPECT_EQ(ra.d, rb.d);
+  }
+  for (size_t i = 0; i < 2; ++i) EXPECT_EQ(a->lights[i]->power(), b->lights[i]->power()) << i;
+}
+
+// Values directly in <scene> (Mitsuba 0.6 reads them as the scene's own properties)
+// are ignored with a warning.
+TEST_F(LoaderTest, SceneLevelValuesWarn) {
+  std::string err = warningsOf("<integer name=\"samples\" value=\"4\"/>");
+  EXPECT_NE(err.find(":3: <integer> at scene level is ignored"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -191,8 +191,28 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
     buildSampler(s, *o);
   else if (e != "integrator")
     throwInput(s.loc, "<{}> is not supported", e);
-  s.params.props.checkAllUsed(e == "integrator");
-  if (e == "integrator") o->integrator = s.params.props;  // the rest read by the integrator
+  if (e == "integrator") {
+    // A wrapper (Mitsuba's adaptive, irrcache, aov, a fork's statistics) renders what the
+    // integrator inside it renders: haze renders that one.
+    if (s.params.props.strict() && !findPlugin("integrator", s.type))
+      throwInput(s.loc,
+                 "unknown integrator type '{}' (an error with --strict; haze would render it "
+                 "with volpath)",
+                 s.type);
+    if (Child* inner = takeOne(s, "integrator")) {
+      logWarning(
+          fmt::format("{}: <integrator type=\"{}\"> wraps <integrator type=\"{}\">; "
+                      "haze renders the inner one and ignores the wrapper's parameters",
+                      s.loc.str(), s.type, inner->obj->integrator.pluginType()));
+      o->integrator = inner->obj->integrator;
+      for (const auto& [name, value] : s.params.props.entries()) s.params.props.declare(name);
+    } else {
+      s.params.props.checkAllUsed(true);
+      o->integrator = s.params.props;  // the rest read by the integrator
+    }
+  } else {
+    s.params.props.checkAllUsed();
+  }
   for (const auto& c : s.children)
     if (!c.used)
       throwInput(c.loc, "<{} type=\"{}\"> cannot contain {}", s.element, s.type, childDesc(c));

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <set>
 
 #include "core/log.h"
 #include "io/plugins.h"
@@ -29,7 +30,12 @@ class Loader {
          const LoadOptions& options)
       : attrs_(defines), builder_(scene), options_(options) {}
 
-  void loadRoot(const std::string& path) { loadFile(path, SourceLoc{}); }
+  void loadRoot(const std::string& path) {
+    // Files named in included files are also looked up beside the main scene file, as
+    // Mitsuba's file resolver does.
+    searchPaths_.add(std::filesystem::path(path).parent_path().string());
+    loadFile(path, SourceLoc{});
+  }
   void finish() { builder_.finish(); }
 
  private:
@@ -43,6 +49,15 @@ class Loader {
   void include(const Node& n);
   std::shared_ptr<Object> plugin(const Node& n);
   Child ref(const Node& n);
+  // Mitsuba 3 resolves references after reading the whole file: a <ref> to an id defined
+  // later at the top level of a file read so far builds that element now.
+  bool buildForward(const std::string& id);
+  // A top-level plugin joins the scene (a Mitsuba 3 area emitter with an id is only a
+  // declaration, for the shapes that reference it).
+  void addToScene(const std::shared_ptr<Object>& obj) {
+    if (mitsuba3_ && obj->areaEmitter && !obj->id.empty()) return;
+    builder_.addToScene(obj);
+  }
   [[noreturn]] void unknownElement(const Node& n, const std::string& where,
                                    const std::vector<std::string>& allowed);
 
@@ -53,7 +68,35 @@ class Loader {
   std::map<std::string, IdEntry> ids_;
   LoadOptions options_;
   bool mitsuba3_ = false;  // the file being read is a Mitsuba 2/3 scene
+  int minor_ = 6;          // the 0.x file's minor version (Mitsuba's upgrade rules below 6)
+  // Elements Mitsuba 0.4 renamed (camera, luminaire), in older files.
+  std::string elementName(const Node& n) const {
+    static const std::map<std::string, std::string> renamed = {{"camera", "sensor"},
+                                                               {"luminaire", "emitter"}};
+    std::string e = n.name();
+    auto it = renamed.find(e);
+    return !mitsuba3_ && minor_ < 4 && it != renamed.end() ? it->second : e;
+  }
+  std::set<const void*> built_;  // top-level nodes built early (forward references)
+  xml::SearchPaths searchPaths_;
 };
+
+bool Loader::buildForward(const std::string& id) {
+  for (const auto& f : files_) {
+    pugi::xml_node root = f->doc.document_element();
+    for (pugi::xml_node c : root.children()) {
+      if (c.type() != pugi::node_element || built_.count(c.internal_object())) continue;
+      if (std::string(c.attribute("id").value()) != id) continue;
+      Node n{f.get(), c};
+      const auto& plugins = loader::pluginElements();
+      if (std::find(plugins.begin(), plugins.end(), n.name()) == plugins.end()) return false;
+      built_.insert(c.internal_object());
+      addToScene(plugin(n));
+      return true;
+    }
+  }
+  return false;
+}
 
 // A Mitsuba 2/3 plugin's parameter and child names to 0.6's: each name that is the
 // Mitsuba 3 spelling of a parameter in the plugin's table becomes that parameter.
@@ -79,6 +122,55 @@ void toMitsuba06Names(PluginSpec& spec) {
     if (!c.name.empty()) c.name = map(c.name);
 }
 
+// Mitsuba's upgrade rules for 0.2 and 0.3 files (its data/schema/upgrade_*.xsl, which
+// mtsgui applies), for what haze reads: renamed plugins and parameters, and the
+// camera's handedness flip of 0.4. (0.5's only rule renames bump, which haze lacks.)
+std::string upgradedType(const std::string& element, const std::string& type, int minor) {
+  if (minor < 3 && element == "bsdf" && type == "lambertian") return "diffuse";
+  if (element == "film" && type == "exrfilm") return "hdrfilm";
+  if (element == "film" && type == "pngfilm") return "ldrfilm";
+  return type;
+}
+
+void upgradeOldNames(PluginSpec& spec, const std::string& tag, int minor) {
+  Properties& p = spec.params.props;
+  auto rename = [&](const char* from, const char* to) {
+    if (!p.rename(from, to)) return;
+    auto k = spec.params.kinds.find(from);
+    if (k != spec.params.kinds.end()) {
+      spec.params.kinds[to] = k->second;
+      spec.params.kinds.erase(k);
+    }
+  };
+  if (minor < 3) {  // 0.2 -> 0.3
+    if (spec.element == "shape" && spec.type == "sphere") rename("inverted", "flipNormals");
+    rename("sizeMultiplier", "densityMultiplier");
+  }
+  // 0.3 -> 0.4
+  if (tag == "luminaire" && (spec.type == "area" || spec.type == "constant"))
+    rename("intensity", "radiance");
+  if (tag == "luminaire" && spec.type == "directional") rename("intensity", "irradiance");
+  if (spec.element == "integrator") rename("luminaireSamples", "emitterSamples");
+  if (spec.element == "sampler") rename("depth", "dimension");
+  if (spec.element == "film") rename("alpha", "pixelFormat");
+  rename("focusDepth", "focusDistance");
+  rename("intensityScale", "scale");
+  rename("densityMultiplier", "scale");
+  if (tag == "camera") {
+    if (spec.type == "perspective" && !p.has("fovAxis")) {
+      // mapSmallerSide (default true) became fovAxis.
+      bool smaller = !p.has("mapSmallerSide") || p.getBool("mapSmallerSide", true);
+      p.replace("fovAxis", Properties::Kind::String, std::string(smaller ? "smaller" : "larger"),
+                spec.loc);
+      spec.params.kinds["fovAxis"] = Properties::Kind::String;
+    }
+    // 0.4 mirrored the camera's x ("fix the handedness").
+    Transform t = p.getTransform("toWorld", Transform());
+    p.replace("toWorld", Properties::Kind::Transform, t * Transform::scale({-1, 1, 1}),
+              p.locOf("toWorld"));
+  }
+}
+
 std::string canonical(const std::string& path) {
   std::error_code ec;
   auto p = std::filesystem::weakly_canonical(path, ec);
@@ -102,17 +194,23 @@ void Loader::loadFile(const std::string& path, const SourceLoc& from) {
   // Mitsuba 2 and 3 files: their snake_case names are mapped to 0.6's by the plugin
   // table (Mitsuba 3's own upgrade rule, in reverse), with Mitsuba 3's defaults.
   bool mitsuba3 = false;
+  int minor = 6;
   if (auto v = attrs_.get(r, "version")) {
     int major = std::atoi(v->c_str());
     if (major >= 4)
       throwInput(r.loc(), "scene version {}: haze reads Mitsuba 0.3-0.6, 2 and 3 scenes", *v);
     mitsuba3 = major >= 2;
+    size_t dot = v->find('.');
+    minor = major == 0 && dot != std::string::npos ? std::atoi(v->c_str() + dot + 1) : 6;
   }
   includeStack_.emplace_back(canonical(path), path);
   const bool outer = mitsuba3_;
+  const int outerMinor = minor_;
   mitsuba3_ = mitsuba3;
+  minor_ = minor;
   sceneChildren(r);
   mitsuba3_ = outer;
+  minor_ = outerMinor;
   includeStack_.pop_back();
 }
 
@@ -127,7 +225,7 @@ void Loader::sceneChildren(const Node& root) {
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
       throwInput(n.loc(), "unexpected text in <scene>");
     if (c.type() != pugi::node_element) continue;
-    std::string e = n.name();
+    std::string e = elementName(n);
     if (e == "include") {
       include(n);
     } else if (e == "default") {
@@ -138,9 +236,22 @@ void Loader::sceneChildren(const Node& root) {
     } else if (e == "ref") {
       throwInput(n.loc(), "<ref> belongs inside a plugin (a shape, sensor, ...), not in <scene>");
     } else if (xml::isPropertyElement(e)) {
-      throwInput(n.loc(), "<{}> at scene level: parameters belong inside a plugin", e);
+      // Mitsuba 0.6 allows properties of the scene itself (none changes the image).
+      logWarning(
+          fmt::format("{}: <{}> at scene level is ignored (parameters belong inside a "
+                      "plugin)",
+                      n.loc().str(), e));
+    } else if (e == "path" && mitsuba3_) {
+      // Mitsuba 3: another folder in which to look for files.
+      attrs_.check(n, {"value"});
+      std::string dir = attrs_.require(n, "value");
+      namespace fs = std::filesystem;
+      fs::path p(dir);
+      if (p.is_relative()) p = fs::path(n.file->path).parent_path() / p;
+      searchPaths_.add(p.lexically_normal().string());
     } else if (std::find(sceneElements.begin(), sceneElements.end(), e) != sceneElements.end()) {
-      builder_.addToScene(plugin(n));
+      if (built_.count(c.internal_object())) continue;  // built early, for a forward <ref>
+      addToScene(plugin(n));
     } else {
       unknownElement(n, "<scene>", sceneElements);
     }
@@ -176,6 +287,7 @@ Child Loader::ref(const Node& n) {
   attrs_.check(n, {"id", "name"});
   std::string id = attrs_.require(n, "id");
   auto it = ids_.find(id);
+  if (it == ids_.end() && mitsuba3_ && buildForward(id)) it = ids_.find(id);
   if (it == ids_.end()) {
     std::vector<std::string> known;
     for (const auto& [k, v] : ids_) known.push_back(k);
@@ -195,7 +307,7 @@ Child Loader::ref(const Node& n) {
 }
 
 std::shared_ptr<Object> Loader::plugin(const Node& n) {
-  std::string e = n.name();
+  std::string e = elementName(n);
   if (e == "texture")
     throwInput(n.loc(), "textures are not supported yet; use rgb/spectrum values");
   attrs_.check(n, {"type", "id", "name"});
@@ -203,6 +315,7 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
   spec.element = e;
   spec.loc = n.loc();
   spec.type = attrs_.require(n, "type");
+  if (!mitsuba3_ && minor_ < 4) spec.type = upgradedType(e, spec.type, minor_);
   loader::checkPluginType(e, spec.type, spec.loc);
   if (auto id = attrs_.get(n, "id")) {
     if (id->empty()) throwInput(spec.loc, "<{}>: the id is empty", e);
@@ -227,14 +340,12 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
       throwInput(cn.loc(), "unexpected text in <{}>", e);
     if (c.type() != pugi::node_element) continue;
-    std::string ce = cn.name();
+    std::string ce = elementName(cn);
     if (xml::isPropertyElement(ce)) {
       xml::readProperty(attrs_, cn, spec.params);
     } else if (ce == "ref") {
       spec.children.push_back(ref(cn));
     } else if (std::find(plugins.begin(), plugins.end(), ce) != plugins.end()) {
-      if (e == "integrator" && ce == "integrator")
-        throwInput(cn.loc(), "nested integrators are not supported");
       Child child;
       child.element = ce;
       child.loc = cn.loc();
@@ -248,6 +359,7 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
     }
   }
   if (mitsuba3_) toMitsuba06Names(spec);
+  if (!mitsuba3_ && minor_ < 4) upgradeOldNames(spec, n.name(), minor_);
   std::shared_ptr<Object> obj = builder_.build(spec);
   if (!spec.id.empty()) ids_[spec.id] = {obj, spec.loc};
   return obj;

@@ -45,6 +45,21 @@ std::unique_ptr<File> parseFile(const std::string& path, const SourceLoc& from) 
   return f;
 }
 
+namespace {
+// The folders of Mitsuba 3's <path> elements in the scene being loaded (the loader's
+// SearchPaths removes them again). Loading is single-threaded.
+std::vector<std::string>& searchDirs() {
+  static std::vector<std::string> dirs;
+  return dirs;
+}
+}  // namespace
+
+SearchPaths::~SearchPaths() { searchDirs().resize(searchDirs().size() - added_); }
+void SearchPaths::add(const std::string& dir) {
+  searchDirs().push_back(dir);
+  ++added_;
+}
+
 std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -53,6 +68,10 @@ std::optional<std::string> resolvePath(const std::string& name, const std::strin
   fs::path local = fs::path(fromFile).parent_path() / p;
   if (fs::exists(local, ec)) return local.lexically_normal().string();
   if (fs::exists(p, ec)) return name;
+  for (const std::string& dir : searchDirs()) {
+    fs::path q = fs::path(dir) / p;
+    if (fs::exists(q, ec)) return q.lexically_normal().string();
+  }
   return std::nullopt;
 }
 

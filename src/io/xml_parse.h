@@ -79,7 +79,20 @@ void readProperty(const Attributes& attrs, const Node& n, Params& params);
 
 // A file named in `fromFile`: absolute as is; relative, looked up in fromFile's
 // directory, then in the working directory. None if neither exists.
+// Then in the folders of the SearchPaths alive (Mitsuba 3's <path>).
 std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile);
+// Folders added while a scene loads; they are forgotten when this object goes.
+class SearchPaths {
+ public:
+  SearchPaths() = default;
+  SearchPaths(const SearchPaths&) = delete;
+  SearchPaths& operator=(const SearchPaths&) = delete;
+  ~SearchPaths();
+  void add(const std::string& dir);
+
+ private:
+  size_t added_ = 0;
+};
 
 // The nearest of `candidates` as " (did you mean 'x'?)", or "".
 std::string suggestion(const std::string& name, const std::vector<std::string>& candidates);

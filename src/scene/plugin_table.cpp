@@ -219,7 +219,9 @@ std::vector<PluginInfo> makeTable() {
                     "haze samples heterogeneous media by delta and ratio tracking"),
             refused("sigmaS", "spectrum", "a heterogeneous medium takes a density volume"),
             refused("sigmaA", "spectrum", "a heterogeneous medium takes a density volume"),
-            ignored("sigmaT", "spectrum", "Mitsuba 0.6 reads it and uses the density volume"),
+            renamed(
+                ignored("sigmaT", "spectrum", "Mitsuba 0.6 reads it and uses the density volume"),
+                "-"),
             ignored("material", "string", "Mitsuba 0.6 reads it and uses the density volume"),
             ignored("g", "float", "Mitsuba 0.6 reads it and uses the density volume"),
             child("phase", "phase", "the phase function (default isotropic)")},
@@ -347,8 +349,33 @@ std::vector<PluginInfo> makeTable() {
        used("alpha", "float", "0.5", "haze: progressive radius reduction, in (0, 1]"),
        used("beamQuery", "string", "bvh", "haze: bvh or embree")});
   const char* asVolpath = "rendered with volpath, which converges to the same image";
-  for (const char* type : {"path", "direct", "bdpt", "ptracer", "pssmlt", "mlt", "erpt", "vpl",
-                           "volpathmis", "prbvolpath", "prb", "prb_basic", "aov"})
+  const char* sampling = "a sampling choice of that integrator; volpath's image is the same";
+  auto samplingParams = [&](std::initializer_list<const char*> names) {
+    std::vector<ParamInfo> p = pathParams();
+    for (const char* n : names) p.push_back(ignored(n, "", sampling));
+    return p;
+  };
+  add("integrator", "path", pathParams(), S::Substituted, asVolpath);
+  add("integrator", "direct", samplingParams({"shadingSamples", "emitterSamples", "bsdfSamples"}),
+      S::Substituted, "rendered with volpath with maxDepth 2 (direct illumination only)");
+  add("integrator", "bdpt", samplingParams({"lightImage", "sampleDirect", "showWeighted"}),
+      S::Substituted, asVolpath);
+  add("integrator", "ptracer", samplingParams({"bruteForce", "granularity"}), S::Substituted,
+      asVolpath);
+  add("integrator", "pssmlt",
+      samplingParams({"bidirectional", "pLarge", "directSamples", "luminanceSamples", "twoStage"}),
+      S::Substituted, asVolpath);
+  add("integrator", "mlt",
+      samplingParams({"directSamples", "luminanceSamples", "twoStage", "bidirectionalMutation",
+                      "lensPerturbation", "multiChainPerturbation", "causticPerturbation",
+                      "manifoldPerturbation", "lambda"}),
+      S::Substituted, asVolpath);
+  add("integrator", "erpt",
+      samplingParams({"numChains", "maxChains", "chainLength", "directSamples", "lensPerturbation",
+                      "multiChainPerturbation", "causticPerturbation", "manifoldPerturbation",
+                      "lambda"}),
+      S::Substituted, asVolpath);
+  for (const char* type : {"volpathmis", "prbvolpath", "prb", "prb_basic"})
     add("integrator", type, pathParams(), S::Substituted, asVolpath);
   const char* asPhotons = "rendered with photonmapper (progressive passes under --time)";
   for (const char* type : {"ppm", "sppm"})
