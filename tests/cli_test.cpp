@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -174,6 +175,35 @@ TEST(Cli, BadOutputPathsExitTwo) {
   r = run("render " + scene.string() + " -o x.exr --integrator volpathh");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("volpath"), std::string::npos) << r.err;
+}
+
+// A parameter haze does not read is a warning with its line and the render goes on;
+// --strict (render and info) makes it an error: exit 2, one line, no image.
+TEST(Cli, UnknownParametersWarnOrWithStrictFail) {
+  std::string body = kGoodScene;
+  body.replace(body.find("<bsdf type=\"diffuse\"/>"), 22,
+               "<bsdf type=\"diffuse\">\n<rgb name=\"reflectanse\" value=\"0.5\"/></bsdf>");
+  fs::path scene = writeScene("unknown_param.xml", body);
+  fs::path out = tempDir() / "unknown_param.exr";
+  Result r = run("render " + scene.string() + " -o " + out.string() + " --spp 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(r.err.find(scene.string() + ":21: <bsdf type=\"diffuse\">: unknown parameter "
+                                        "'reflectanse' (did you mean 'reflectance'?)"),
+            std::string::npos)
+      << r.err;
+  fs::remove(out);
+  for (const char* cmd : {"render", "info"}) {
+    r = run(std::string(cmd) + " " + scene.string() + " --strict" +
+            (std::string(cmd) == "render" ? " -o " + out.string() : ""));
+    EXPECT_EQ(r.status, 2) << cmd;
+    EXPECT_EQ(r.err.rfind(scene.string() + ":21: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  r = run("plugins");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("medium homogeneous: supported"), std::string::npos);
 }
 
 TEST(Cli, SameImageForAnyThreadCount) {

@@ -34,11 +34,13 @@ TEST(ShippedScenes, AllSixOfTheSeedAreThere) {
 
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
+// --strict: the shipped scenes use no parameter haze does not read.
 TEST_P(ShippedScene, LoadsWithHazeInfo) {
   fs::path dir = test::processTempDir("scenes");
   fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / (GetParam() + ".xml");
-  auto r = test::runHazeBinary("info " + scene.string(), dir);
+  auto r = test::runHazeBinary("info --strict " + scene.string(), dir);
   EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("camera:"), std::string::npos) << r.out;
 }
 

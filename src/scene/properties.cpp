@@ -224,6 +224,18 @@ void Properties::alias(const std::string& from, const std::string& to) {
 }
 
 void Properties::checkAllUsed(bool atLoad) const {
+  if (atLoad && !plugin_ && !strict_) {
+    // A plugin haze has no table for (a fork's integrator, rendered by a substitute):
+    // its parameters in one line, not one each.
+    std::vector<std::string> names;
+    for (const auto& n : order_)
+      if (!queried_.count(n)) names.push_back(n);
+    for (const auto& n : names) queried_.insert(n);
+    if (!names.empty())
+      logWarning(fmt::format("{}: {}: {} parameters haze does not know are ignored: {}", loc_.str(),
+                             pluginName(), names.size(), fmt::join(names, ", ")));
+    return;
+  }
   for (const auto& n : order_) {
     if (queried_.count(n)) continue;
     const SourceLoc loc = locOf(n);
