@@ -266,6 +266,19 @@ TEST_F(LoaderTest, Mitsuba03FilesAreUpgraded) {
   for (size_t i = 0; i < 2; ++i) EXPECT_EQ(a->lights[i]->power(), b->lights[i]->power()) << i;
 }
 
+// <alias id as> gives an object a second id; <null id> makes references to it add
+// nothing.
+TEST_F(LoaderTest, AliasAndNull) {
+  auto s =
+      loadScene(scene("<bsdf type=\"diffuse\" id=\"white\"/>\n<alias id=\"white\" as=\"paper\"/>\n"
+                      "<null id=\"off\"/>\n"
+                      "<shape type=\"sphere\"><ref id=\"paper\"/><ref id=\"off\"/></shape>"));
+  ASSERT_EQ(s->shapes.size(), 1u);
+  ASSERT_EQ(s->bsdfs.size(), 1u);
+  EXPECT_EQ(s->shapes[0].bsdf, s->bsdfs[0].get());
+  expectBodyError("<alias id=\"nothing\" as=\"x\"/>", "alias", {"unknown id 'nothing'"});
+}
+
 // Values directly in <scene> (Mitsuba 0.6 reads them as the scene's own properties)
 // are ignored with a warning.
 TEST_F(LoaderTest, SceneLevelValuesWarn) {

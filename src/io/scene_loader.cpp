@@ -233,6 +233,22 @@ void Loader::sceneChildren(const Node& root) {
       std::string name = attrs_.require(n, "name");
       if (name.empty()) throwInput(n.loc(), "<default> has an empty name");
       attrs_.addDefault(name, attrs_.require(n, "value"));
+    } else if (e == "alias") {
+      // <alias id="a" as="b"/>: b names the object a names.
+      attrs_.check(n, {"id", "as"});
+      std::string id = attrs_.require(n, "id"), as = attrs_.require(n, "as");
+      auto it = ids_.find(id);
+      if (it == ids_.end()) throwInput(n.loc(), "<alias>: unknown id '{}'", id);
+      if (ids_.count(as)) throwInput(n.loc(), "<alias>: the id '{}' is already used", as);
+      ids_[as] = {it->second.obj, n.loc()};
+    } else if (e == "null") {
+      // <null id="x"/>: references to x add nothing (Mitsuba's way to switch a ref off).
+      attrs_.check(n, {"id"});
+      std::string id = attrs_.require(n, "id");
+      if (ids_.count(id)) throwInput(n.loc(), "duplicate id '{}'", id);
+      auto nothing = std::make_shared<Object>();
+      nothing->element = "null";
+      ids_[id] = {nothing, n.loc()};
     } else if (e == "ref") {
       throwInput(n.loc(), "<ref> belongs inside a plugin (a shape, sensor, ...), not in <scene>");
     } else if (xml::isPropertyElement(e)) {
@@ -344,7 +360,8 @@ std::shared_ptr<Object> Loader::plugin(const Node& n) {
     if (xml::isPropertyElement(ce)) {
       xml::readProperty(attrs_, cn, spec.params);
     } else if (ce == "ref") {
-      spec.children.push_back(ref(cn));
+      Child c = ref(cn);
+      if (c.element != "null") spec.children.push_back(std::move(c));
     } else if (std::find(plugins.begin(), plugins.end(), ce) != plugins.end()) {
       Child child;
       child.element = ce;
