@@ -167,6 +167,36 @@ TEST_F(LoaderTest, Mitsuba3SceneLoads) {
   EXPECT_EQ(a.d, b.d);
 }
 
+// Mitsuba 3's heterogeneous medium: the density is the sigma_t volume, the albedo a
+// value (0.75 when not given), and a gridvolume fills the unit cube times to_world
+// unless use_grid_bbox takes the file's box.
+TEST_F(LoaderTest, Mitsuba3HeterogeneousMedium) {
+  GridData g;
+  g.nx = g.ny = g.nz = 2;
+  g.box = Bounds3{Vec3(-1.0f), Vec3(1.0f)};
+  g.values.assign(8, 2.0f);
+  writeVol((dir_ / "d.vol").string(), g);
+  auto medium = [&](const char* extra) {
+    return fmt::format(R"(<scene version="3.0.0">
+  <medium type="heterogeneous" id="m">
+    <volume type="gridvolume" name="sigma_t"><string name="filename" value="d.vol"/>{}</volume>
+    <float name="scale" value="1.5"/>
+  </medium>
+</scene>
+)",
+                       extra);
+  };
+  auto unit = loadScene(write("h1.xml", medium("")));
+  ASSERT_EQ(unit->media.size(), 1u);
+  const Medium& m = *unit->media[0];
+  EXPECT_NEAR(m.sigmaT({0.5f, 0.5f, 0.5f}).g, 3.0f, 1e-5f);
+  EXPECT_EQ(m.sigmaT({-0.5f, -0.5f, -0.5f}), Color(0.0f));  // outside the unit cube
+  EXPECT_NEAR(m.sigmaS({0.5f, 0.5f, 0.5f}).g, 0.75f * 3.0f, 1e-5f);
+  auto file =
+      loadScene(write("h2.xml", medium("<boolean name=\"use_grid_bbox\" value=\"true\"/>")));
+  EXPECT_NEAR(file->media[0]->sigmaT({-0.5f, -0.5f, -0.5f}).g, 3.0f, 1e-5f);
+}
+
 // Integrators haze lacks render with the one that converges to the same image; a
 // wrapper renders the integrator inside it.
 TEST_F(LoaderTest, ForeignIntegratorsAreSubstituted) {

@@ -111,12 +111,7 @@ void toMitsuba06Names(PluginSpec& spec) {
   };
   for (const auto& [name, value] : spec.params.props.entries()) {
     std::string old = map(name);
-    if (old == name || !spec.params.props.rename(name, old)) continue;
-    auto k = spec.params.kinds.find(name);
-    if (k != spec.params.kinds.end()) {
-      spec.params.kinds[old] = k->second;
-      spec.params.kinds.erase(name);
-    }
+    if (old != name) spec.params.rename(name, old);
   }
   for (Child& c : spec.children)
     if (!c.name.empty()) c.name = map(c.name);
@@ -134,14 +129,7 @@ std::string upgradedType(const std::string& element, const std::string& type, in
 
 void upgradeOldNames(PluginSpec& spec, const std::string& tag, int minor) {
   Properties& p = spec.params.props;
-  auto rename = [&](const char* from, const char* to) {
-    if (!p.rename(from, to)) return;
-    auto k = spec.params.kinds.find(from);
-    if (k != spec.params.kinds.end()) {
-      spec.params.kinds[to] = k->second;
-      spec.params.kinds.erase(k);
-    }
-  };
+  auto rename = [&](const char* from, const char* to) { spec.params.rename(from, to); };
   if (minor < 3) {  // 0.2 -> 0.3
     if (spec.element == "shape" && spec.type == "sphere") rename("inverted", "flipNormals");
     rename("sizeMultiplier", "densityMultiplier");

@@ -71,6 +71,17 @@ struct Params {
     if (it == kinds.end()) return std::nullopt;
     return it->second;
   }
+  // Renames a parameter (older and newer Mitsuba names); false if `from` is not there or
+  // `to` is.
+  bool rename(const std::string& from, const std::string& to) {
+    if (!props.rename(from, to)) return false;
+    auto k = kinds.find(from);
+    if (k != kinds.end()) {
+      kinds[to] = k->second;
+      kinds.erase(k);
+    }
+    return true;
+  }
 };
 
 bool isPropertyElement(const std::string& element);
