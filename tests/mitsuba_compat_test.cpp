@@ -35,6 +35,11 @@ TEST_F(LoaderTest, LookAtInBothSpellings) {
   EXPECT_EQ(ra.o, rb.o);
   EXPECT_EQ(ra.d, rb.d);
   EXPECT_NEAR(ra.o.y, 2.0f, 0.02f);  // the origin, moved to the near clip plane
+  // A zero up is any perpendicular direction, as in Mitsuba (not an error).
+  std::string zero = withTag("lookat");
+  zero.replace(zero.find("up=\"0, 1, 0\""), 12, "up=\"0, 0, 0\"");
+  auto c = loadScene(scene(zero), {{"fov", "40"}, {"spp", "3"}});
+  EXPECT_NEAR(c->camera->generateRay({4.0f, 4.0f}).o.y, 2.0f, 0.02f);
 }
 
 // $name as Mitsuba substitutes it: each defined key, longest first, replaced wherever

@@ -265,15 +265,14 @@ Transform readLookAt(const Attributes& attrs, const Node& n) {
     throwInput(n.loc(), "<lookat>: origin and target are the same point ({}, {}, {})", o.x, o.y,
                o.z);
   dir = normalize(dir);
-  Vec3 up;
-  if (auto u = attrs.get(n, "up")) {
-    up = parseVec3(*u, n.loc(), "<lookat> up");
-    if (!(length(up) > 0)) throwInput(n.loc(), "<lookat>: up is the zero vector");
+  Vec3 up(0.0f);
+  if (auto u = attrs.get(n, "up")) up = parseVec3(*u, n.loc(), "<lookat> up");
+  if (length(up) > 0) {
     if (!(length(cross(normalize(up), dir)) > 1e-5f))
       throwInput(n.loc(), "<lookat>: up ({}, {}, {}) is parallel to the view direction", up.x, up.y,
                  up.z);
   } else {
-    up = Frame(dir).t;  // no up given: any direction perpendicular to the view
+    up = Frame(dir).t;  // no up, or a zero one (as Mitsuba): any perpendicular direction
   }
   return Transform::lookAt(o, t, up);
 }
