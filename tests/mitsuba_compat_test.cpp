@@ -202,6 +202,28 @@ TEST_F(LoaderTest, Mitsuba3HeterogeneousMedium) {
   EXPECT_NEAR(file->media[0]->sigmaT({-0.5f, -0.5f, -0.5f}).g, 3.0f, 1e-5f);
 }
 
+// Files are found beside the file naming them, beside the main scene (an included
+// fragment naming "meshes/..." as Mitsuba's file resolver finds it), and in Mitsuba 3's
+// <path> folders.
+TEST_F(LoaderTest, FilesResolveBesideTheSceneAndInPathFolders) {
+  write("meshes/quad.obj", test::kQuadObj);
+  write("fragments/shapes.xml",
+        "<scene version=\"0.6.0\"><shape type=\"obj\"><string name=\"filename\" "
+        "value=\"meshes/quad.obj\"/></shape></scene>\n");
+  auto s = loadScene(scene("<include filename=\"fragments/shapes.xml\"/>"));
+  EXPECT_EQ(s->shapes.size(), 1u);
+  write("common/parts/sphere.xml", "<scene version=\"3.0.0\"><shape type=\"sphere\"/></scene>\n");
+  write("deep/m3.xml",
+        "<scene version=\"3.0.0\">\n<path value=\"../common\"/>\n"
+        "<include filename=\"parts/sphere.xml\"/>\n</scene>\n");
+  s = loadScene((dir_ / "deep" / "m3.xml").string());
+  EXPECT_EQ(s->shapes.size(), 1u);
+  // The folder is forgotten after the load.
+  write("deep/m3b.xml",
+        "<scene version=\"3.0.0\">\n<include filename=\"parts/sphere.xml\"/>\n</scene>\n");
+  expectError((dir_ / "deep" / "m3b.xml").string(), 2, {"'parts/sphere.xml' not found"});
+}
+
 // Integrators haze lacks render with the one that converges to the same image; a
 // wrapper renders the integrator inside it.
 TEST_F(LoaderTest, ForeignIntegratorsAreSubstituted) {
