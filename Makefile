@@ -45,8 +45,9 @@ endif
 endif
 
 # In CI, `make test` ends with this quick subset under ASan and UBSan: the loaders and
-# readers of untrusted input (spectra and the plugin table too), the photon map and beam query structures, the fuzz
-# regressions. (`make test SANITIZE=address,undefined` runs everything.)
+# readers of untrusted input (spectra and the plugin table too), the photon map and
+# beam query structures, the fuzz regressions. (`make test SANITIZE=address,undefined`
+# runs everything.)
 SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable
 test-sanitizers:
 	$(MAKE) test SANITIZE=address,undefined CI= CTEST_ARGS="-R '$(SAN_TESTS)'"
