@@ -151,6 +151,7 @@ TEST_F(SpectrumElement, Blackbody) {
 TEST_F(SpectrumElement, BadSpectra) {
   expectError(R"(<spectrum name="s" value="500:1, 400:1"/>)", "wavelengths must increase");
   expectError(R"(<spectrum name="s" value="500:1"/>)", "at least two samples");
+  expectError(R"(<spectrum name="s" value="-5:1, 500:1"/>)", "wavelengths must be > 0 nm");
   expectError(R"(<spectrum name="s" value="500:x, 600:1"/>)", "'x' is not a number");
   expectError(R"(<spectrum name="s" value="500:1:2, 600:1"/>)", "not wavelength:value");
   expectError(R"(<spectrum name="s" filename="missing.spd"/>)", "not found");

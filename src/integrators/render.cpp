@@ -126,7 +126,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       }
       secondsPerSample = (elapsed() - roundStart) / count;
       for (size_t i = 0; i < sum.size(); ++i) sum[i] += roundSum[i];
-      passesKept += !passKept;
+      if (!passKept) ++passesKept;
       passKept = true;
       samples += count;
       round += count;

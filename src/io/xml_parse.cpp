@@ -335,14 +335,14 @@ Transform readTransform(const Attributes& attrs, const Node& n) {
   return result;
 }
 
-// <spectrum>: one value (grey), three (r, g, b), wavelength:value pairs, or a .spd file
-// of "wavelength value" lines, as Mitsuba 0.6 reads them in RGB mode.
+// Wavelength:value text pairs as samples: numbers, wavelengths > 0 and increasing.
 std::vector<SpectrumSample> spectrumSamples(
     const std::vector<std::pair<std::string, std::string>>& pairs, const SourceLoc& loc,
     const std::string& what) {
   std::vector<SpectrumSample> out;
   for (const auto& [l, v] : pairs) {
     SpectrumSample p{parseNumber(l, loc, what + " wavelength"), parseNumber(v, loc, what)};
+    if (!(p.wavelength > 0)) throwInput(loc, "{}: wavelengths must be > 0 nm", what);
     if (!out.empty() && !(p.wavelength > out.back().wavelength))
       throwInput(loc, "{}: wavelengths must increase ({} after {})", what, p.wavelength,
                  out.back().wavelength);
@@ -351,6 +351,8 @@ std::vector<SpectrumSample> spectrumSamples(
   return out;
 }
 
+// <spectrum>: one value (grey), three (r, g, b), wavelength:value pairs, or a .spd file
+// of "wavelength value" lines, as Mitsuba 0.6 reads them in RGB mode.
 Color readSpectrum(const Attributes& attrs, const Node& n, const std::string& what) {
   auto file = attrs.get(n, "filename");
   auto v = attrs.get(n, "value");
@@ -402,10 +404,7 @@ Color readSpectrum(const Attributes& attrs, const Node& n, const std::string& wh
   } else {
     return colorFromList(parseNumberList(*v, n.loc(), what), n, what, *v);
   }
-  std::vector<SpectrumSample> samples = spectrumSamples(pairs, n.loc(), what);
-  for (const auto& p : samples)
-    if (!(p.wavelength > 0)) throwInput(n.loc(), "{}: wavelengths must be > 0 nm", what);
-  return spectrumToRGB(samples);
+  return spectrumToRGB(spectrumSamples(pairs, n.loc(), what));
 }
 
 }  // namespace
