@@ -73,7 +73,7 @@ inline double gammaQ(double a, double x) {
 inline double pValue(double stat, int dof) { return dof > 0 ? gammaQ(0.5 * dof, 0.5 * stat) : 1.0; }
 
 // Number of chi-square tests in the suite (a slight overcount), for the Sidak correction.
-constexpr int kTestCount = 40;
+constexpr int kTestCount = 120;
 inline double significance(double alpha = 0.01, int tests = kTestCount) {
   return 1.0 - std::pow(1.0 - alpha, 1.0 / tests);
 }

@@ -105,7 +105,7 @@ TEST(PhotonEstimate, SurfaceEstimateIsTheFormulaOnHandPlacedPhotons) {
   }
   double expected = sum / (M_PI * r2);
   KnnResult scratch;
-  Color got = surfaceRadianceEstimate(map, bsdf, hit, frame, wo, k, kInfinity, scratch);
+  Color got = surfaceRadianceEstimate(map, bsdf, {}, hit, frame, wo, k, kInfinity, scratch);
   EXPECT_GT(expected, 0);
   EXPECT_NEAR(got.g, expected, 1e-5 * expected);
 }

@@ -268,10 +268,15 @@ Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit
 }
 
 Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
+  return trace(scene, cameraRay, scene.camera->medium, 0, true, rng);
+}
+
+Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, const Medium* medium,
+                                    int depth, bool countEmission, Rng& rng) const {
+  // depth: glossy and specular bounces so far. countEmission: false right after a glossy
+  // bounce, whose vertex sampled the lights directly.
   Color L(0.0f), beta(1.0f);
-  Ray ray = cameraRay;
-  const Medium* medium = scene.camera->medium;
-  int depth = 0;  // specular bounces so far
+  Ray ray = startRay;
   for (int guard = 0; guard < 10000; ++guard) {
     SurfaceHit hit;
     bool found = scene.intersect(ray, hit);
@@ -286,13 +291,12 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
       beta *= medium->transmittance(ray, tMax, rng);
       if (beta.isBlack()) break;
     }
+    const bool emission = countEmission && !(hideEmitters_ && depth == 0);
     if (!found) {
-      if (scene.environment && !(hideEmitters_ && depth == 0))
-        L += beta * scene.environment->Le({}, -ray.d);
+      if (scene.environment && emission) L += beta * scene.environment->Le({}, -ray.d);
       break;
     }
-    if (hit.shape->areaLight && !(hideEmitters_ && depth == 0))
-      L += beta * hit.shape->areaLight->Le(hit.ng, -ray.d);
+    if (hit.shape->areaLight && emission) L += beta * hit.shape->areaLight->Le(hit.ng, -ray.d);
     const BSDF* bsdf = hit.shape->bsdf;
     if (!bsdf) {  // index-matched boundary
       medium = Scene::mediumAfter(hit, ray.d, medium);
@@ -301,31 +305,49 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
     }
     Vec3 wo = -ray.d;
     Frame frame(hit.ns);
+    // Direct light by sampling, through every non-delta lobe.
+    if (!bsdf->isDelta()) L += beta * directSurface(scene, hit, frame, wo, medium, rng);
     if (bsdf->hasDiffuse()) {
-      // The non-delta part ends the path: direct light by sampling, caustics and the
-      // rest of the indirect light from the photon maps, read directly (no final
-      // gather).
-      Color Ls = directSurface(scene, hit, frame, wo, medium, rng);
+      // The diffuse lobe ends the path: caustics and the rest of the indirect light from
+      // the photon maps, read directly through it (no final gather).
+      const BSDFContext diffuse(TransportMode::Radiance, kDiffuseLobe, hit.uv);
       thread_local KnnResult scratch;
-      Ls += surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, hit, frame, wo, lookupSize_,
-                                    causticRadius_ * causticRadius_, scratch);
-      Ls += surfaceRadianceEstimate(photons_.maps[kGlobalMap], *bsdf, hit, frame, wo, lookupSize_,
-                                    globalRadius_ * globalRadius_, scratch);
+      Color Ls = surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, diffuse, hit, frame, wo,
+                                         lookupSize_, causticRadius_ * causticRadius_, scratch);
+      Ls += surfaceRadianceEstimate(photons_.maps[kGlobalMap], *bsdf, diffuse, hit, frame, wo,
+                                    lookupSize_, globalRadius_ * globalRadius_, scratch);
       L += beta * Ls;
     }
-    // Delta lobes continue the path; a sampled non-delta lobe was accounted for above.
-    if (maxDepth_ >= 0 && depth + 2 > maxDepth_) break;
+    // Glossy and delta lobes continue the path, sampled alone.
+    if (!bsdf->hasSpecular() || (maxDepth_ >= 0 && depth + 2 > maxDepth_)) break;
+    const BSDFContext ctx(TransportMode::Radiance, kGlossyLobe | kDeltaLobe, hit.uv);
+    const Vec3 woL = frame.toLocal(wo);
+    if (depth == 0 && glossySamples_ > 1 && (bsdf->lobes() & kGlossyLobe)) {
+      // The first glossy surface a camera ray meets is integrated with glossySamples
+      // directions (Mitsuba's glossySamples); each goes on as a path of its own.
+      Color sum(0.0f);
+      for (int i = 0; i < glossySamples_; ++i) {
+        BSDFSample bs;
+        float uLobe = rng.next1D();
+        if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) continue;
+        Vec3 wi = frame.toWorld(bs.wi);
+        if ((dot(wi, hit.ng) * dot(wo, hit.ng) > 0) == bs.transmitted) continue;
+        sum += bs.weight * trace(scene, spawnRay(hit, wi), Scene::mediumAfter(hit, wi, medium), 1,
+                                 bs.delta, rng);
+      }
+      L += beta * sum / float(glossySamples_);
+      break;
+    }
     BSDFSample bs;
     float uLobe = rng.next1D();
-    if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, TransportMode::Radiance, bs) ||
-        !bs.delta)
-      break;
+    if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) break;
     Vec3 wi = frame.toWorld(bs.wi);
     bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
     if (reflect == bs.transmitted) break;
     beta *= bs.weight;
     if (beta.isBlack()) break;
     ++depth;
+    countEmission = bs.delta;
     medium = Scene::mediumAfter(hit, wi, medium);
     ray = spawnRay(hit, wi);
     if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;

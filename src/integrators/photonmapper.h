@@ -43,6 +43,9 @@ class PhotonMapperIntegrator final : public Integrator {
   Color march(const Scene& scene, const Ray& ray, float tMax, const Medium& medium, Rng& rng,
               bool photons) const;
   void prepareBeams();
+  // The camera path from ray on (Li's body; recursive at the first glossy surface).
+  Color trace(const Scene& scene, const Ray& ray, const Medium* medium, int depth,
+              bool countEmission, Rng& rng) const;
   Color directSurface(const Scene& scene, const SurfaceHit& hit, const Frame& frame, const Vec3& wo,
                       const Medium* medium, Rng& rng) const;
 

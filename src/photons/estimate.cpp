@@ -26,8 +26,8 @@ Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, c
   return sum * (3.0f / (4.0f * kPi * r3));
 }
 
-Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const SurfaceHit& hit,
-                              const Frame& frame, const Vec3& wo, int k, float maxRadius2,
+Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const BSDFContext& ctx,
+                              const SurfaceHit& hit, const Frame& frame, const Vec3& wo, int k, float maxRadius2,
                               KnnResult& scratch) {
   if (map.empty()) return Color(0.0f);
   map.knn(hit.p, k, maxRadius2, scratch);
@@ -42,7 +42,7 @@ Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const Surf
     Vec3 wiL = frame.toLocal(wi);
     if (std::abs(wiL.z) < 1e-4f) continue;
     // eval() includes |cos theta_i|; the flux density already accounts for it.
-    sum += ph.power * bsdf.eval(woL, wiL, TransportMode::Radiance) / std::abs(wiL.z);
+    sum += ph.power * bsdf.eval(woL, wiL, ctx) / std::abs(wiL.z);
   }
   // Constant kernel over the disc: K2 = 1 / (pi r^2) (Jensen 1996).
   return sum / (kPi * scratch.radius2);

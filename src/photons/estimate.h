@@ -21,11 +21,11 @@ Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, c
                              float shrink = 1.0f);
 
 // Reflected radiance at a surface point toward wo from the k nearest surface photons
-// within sqrt(maxRadius2): sum_p f_r(wo, w_p) Phi_p / (pi r^2), f_r = BSDF eval / |cos|,
-// counting only photons that arrived on wo's side of the geometric surface.
-Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const SurfaceHit& hit,
-                              const Frame& frame, const Vec3& wo, int k, float maxRadius2,
-                              KnnResult& scratch);
+// within sqrt(maxRadius2): sum_p f_r(wo, w_p) Phi_p / (pi r^2), f_r the eval / |cos| of
+// ctx's lobes, counting only photons that arrived on wo's side of the geometric surface.
+Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const BSDFContext& ctx,
+                              const SurfaceHit& hit, const Frame& frame, const Vec3& wo, int k,
+                              float maxRadius2, KnnResult& scratch);
 
 // Each photon's radius for the beam estimate: the distance to its k-th nearest photon
 // (itself included) or maxRadius when fewer than k lie within it (kInfinity: no bound;

@@ -13,31 +13,35 @@ std::string colorStr(const Color& c) { return fmt::format("({}, {}, {})", c.r, c
 }  // namespace
 
 // --- diffuse (Lambert) ---
-Color DiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode) const {
-  if (wo.z <= 0 || wi.z <= 0) return Color(0.0f);
+Color DiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return Color(0.0f);
   return r_ * (kInvPi * wi.z);
 }
-float DiffuseBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
-  return wo.z > 0 ? cosineHemispherePdf(wi.z) : 0.0f;
+float DiffuseBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  return wo.z > 0 && ctx.wants(kDiffuseLobe) ? cosineHemispherePdf(wi.z) : 0.0f;
 }
-bool DiffuseBSDF::sample(const Vec3& wo, Vec2 u, float, TransportMode, BSDFSample& out) const {
-  if (wo.z <= 0) return false;
+bool DiffuseBSDF::sample(const Vec3& wo, Vec2 u, float, const BSDFContext& ctx,
+                         BSDFSample& out) const {
+  if (wo.z <= 0 || !ctx.wants(kDiffuseLobe)) return false;
   out.wi = sampleCosineHemisphere(u);
   out.pdf = cosineHemispherePdf(out.wi.z);
   if (out.pdf <= 0) return false;
   out.weight = r_;
   out.delta = false;
   out.transmitted = false;
+  out.lobe = kDiffuseLobe;
   return true;
 }
 std::string DiffuseBSDF::describe() const { return "diffuse reflectance=" + colorStr(r_); }
 
 // --- smooth dielectric ---
-bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode mode,
+bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext& ctx,
                             BSDFSample& out) const {
+  if (!ctx.wants(kDeltaLobe)) return false;
   float cosT = 0;
   float F = fresnelDielectric(wo.z, eta_, &cosT);
   out.delta = true;
+  out.lobe = kDeltaLobe;
   out.pdf = 1;
   if (uLobe < F) {
     out.wi = {-wo.x, -wo.y, wo.z};
@@ -54,18 +58,20 @@ bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode mod
   // radiance path gathering through the interface is scaled by (n_i / n_t)^2 when read
   // from wo's side (Veach 1997, section 5.2). Importance (photon power) is not.
   out.weight = specT_;
-  if (mode == TransportMode::Radiance) out.weight *= inv * inv;
+  if (ctx.mode == TransportMode::Radiance) out.weight *= inv * inv;
   return true;
 }
 std::string DielectricBSDF::describe() const { return fmt::format("dielectric eta={}", eta_); }
 
 // --- thin dielectric ---
-bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, TransportMode,
+bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext& ctx,
                                 BSDFSample& out) const {
+  if (!ctx.wants(kDeltaLobe)) return false;
   float F = fresnelDielectric(std::abs(wo.z), eta_);
   // Sum of the geometric series of interreflections inside the sheet.
   float R = F < 1.0f ? 2.0f * F / (1.0f + F) : 1.0f;
   out.delta = true;
+  out.lobe = kDeltaLobe;
   out.pdf = 1;
   if (uLobe < R) {
     out.wi = {-wo.x, -wo.y, wo.z};
@@ -83,10 +89,12 @@ std::string ThinDielectricBSDF::describe() const {
 }
 
 // --- smooth conductor ---
-bool ConductorBSDF::sample(const Vec3& wo, Vec2, float, TransportMode, BSDFSample& out) const {
-  if (wo.z <= 0) return false;
+bool ConductorBSDF::sample(const Vec3& wo, Vec2, float, const BSDFContext& ctx,
+                           BSDFSample& out) const {
+  if (wo.z <= 0 || !ctx.wants(kDeltaLobe)) return false;
   out.wi = {-wo.x, -wo.y, wo.z};
   out.delta = true;
+  out.lobe = kDeltaLobe;
   out.pdf = 1;
   out.transmitted = false;
   out.weight = mirror_ ? specR_ : specR_ * fresnelConductor(wo.z, eta_, k_);
@@ -113,36 +121,40 @@ float PlasticBSDF::specularProbability(float Fi) const {
   return s + d > 0 ? s / (s + d) : 0.0f;
 }
 
-Color PlasticBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode) const {
-  if (wo.z <= 0 || wi.z <= 0) return Color(0.0f);
+Color PlasticBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return Color(0.0f);
   float Fo = fresnelDielectric(wo.z, eta_), Fi = fresnelDielectric(wi.z, eta_);
   return diffuseScaled_ * (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
 }
 
-float PlasticBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
-  if (wo.z <= 0 || wi.z <= 0) return 0.0f;
+float PlasticBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return 0.0f;
   float Fo = fresnelDielectric(wo.z, eta_);
-  return cosineHemispherePdf(wi.z) * (1.0f - specularProbability(Fo));
+  const float pDiffuse = ctx.wants(kDeltaLobe) ? 1.0f - specularProbability(Fo) : 1.0f;
+  return cosineHemispherePdf(wi.z) * pDiffuse;
 }
 
-bool PlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+bool PlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
                          BSDFSample& out) const {
-  if (wo.z <= 0) return false;
+  const bool spec = ctx.wants(kDeltaLobe), diff = ctx.wants(kDiffuseLobe);
+  if (wo.z <= 0 || !(spec || diff)) return false;
   float Fo = fresnelDielectric(wo.z, eta_);
-  float pSpec = specularProbability(Fo);
+  float pSpec = !diff ? 1.0f : spec ? specularProbability(Fo) : 0.0f;
   out.transmitted = false;
   if (uLobe < pSpec) {
     out.wi = {-wo.x, -wo.y, wo.z};
     out.delta = true;
+    out.lobe = kDeltaLobe;
     out.pdf = 1;
     out.weight = specular_ * (Fo / pSpec);
     return true;
   }
   out.wi = sampleCosineHemisphere(u);
   out.delta = false;
-  out.pdf = pdf(wo, out.wi);
+  out.lobe = kDiffuseLobe;
+  out.pdf = pdf(wo, out.wi, ctx);
   if (out.pdf <= 0) return false;
-  out.weight = eval(wo, out.wi, mode) / out.pdf;
+  out.weight = eval(wo, out.wi, ctx) / out.pdf;
   return true;
 }
 std::string PlasticBSDF::describe() const {
@@ -154,16 +166,16 @@ std::string PlasticBSDF::describe() const {
 namespace {
 Vec3 flipZ(const Vec3& v) { return {v.x, v.y, -v.z}; }
 }  // namespace
-Color TwoSidedBSDF::eval(const Vec3& wo, const Vec3& wi, TransportMode mode) const {
-  return wo.z < 0 ? inner_->eval(flipZ(wo), flipZ(wi), mode) : inner_->eval(wo, wi, mode);
+Color TwoSidedBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  return wo.z < 0 ? inner_->eval(flipZ(wo), flipZ(wi), ctx) : inner_->eval(wo, wi, ctx);
 }
-float TwoSidedBSDF::pdf(const Vec3& wo, const Vec3& wi) const {
-  return wo.z < 0 ? inner_->pdf(flipZ(wo), flipZ(wi)) : inner_->pdf(wo, wi);
+float TwoSidedBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
+  return wo.z < 0 ? inner_->pdf(flipZ(wo), flipZ(wi), ctx) : inner_->pdf(wo, wi, ctx);
 }
-bool TwoSidedBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+bool TwoSidedBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
                           BSDFSample& out) const {
-  if (wo.z >= 0) return inner_->sample(wo, u, uLobe, mode, out);
-  if (!inner_->sample(flipZ(wo), u, uLobe, mode, out)) return false;
+  if (wo.z >= 0) return inner_->sample(wo, u, uLobe, ctx, out);
+  if (!inner_->sample(flipZ(wo), u, uLobe, ctx, out)) return false;
   out.wi = flipZ(out.wi);
   return true;
 }

@@ -12,25 +12,54 @@ namespace haze {
 
 enum class TransportMode { Radiance, Importance };
 
+// The kinds of lobe a BSDF has. The photon mapper stores photons where there is a
+// diffuse lobe and reads them through it; glossy and delta lobes continue camera paths.
+enum Lobe : unsigned {
+  kDiffuseLobe = 1,  // smooth in both directions (Lambert, Oren-Nayar, a plastic's base)
+  kGlossyLobe = 2,   // a microfacet lobe
+  kDeltaLobe = 4,    // a mirror or refraction direction
+  kAllLobes = 7,
+};
+
+// What a BSDF query is about: the transport mode, the lobes to evaluate or sample (the
+// others count as absent), and the surface point's texture coordinates. Converts from a
+// TransportMode, so that a plain query reads eval(wo, wi, TransportMode::Radiance).
+struct BSDFContext {
+  BSDFContext(TransportMode m = TransportMode::Radiance, unsigned l = kAllLobes, Vec2 t = {})
+      : mode(m), lobes(l), uv(t) {}
+  TransportMode mode;
+  unsigned lobes;
+  Vec2 uv;
+  bool wants(unsigned lobe) const { return (lobes & lobe) != 0; }
+};
+
 struct BSDFSample {
   Vec3 wi;       // local frame
   Color weight;  // f |cos| / pdf (for delta lobes: the lobe's weight / its probability)
   float pdf = 0;
   bool delta = false;
   bool transmitted = false;
+  unsigned lobe = 0;  // the Lobe sampled
 };
 
 class BSDF {
  public:
   virtual ~BSDF() = default;
-  virtual Color eval(const Vec3& wo, const Vec3& wi, TransportMode mode) const = 0;
-  virtual float pdf(const Vec3& wo, const Vec3& wi) const = 0;
-  virtual bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  // f |cos theta_i| of the lobes ctx asks for (delta lobes evaluate to 0).
+  virtual Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const = 0;
+  // The solid-angle density sample() draws wi with (its non-delta part), given ctx.
+  virtual float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const = 0;
+  // Samples one of ctx's lobes; false if none applies (or wo is on a side with none).
+  virtual bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
                       BSDFSample& out) const = 0;
+  // The Lobe flags this BSDF has.
+  virtual unsigned lobes() const = 0;
   // True if every lobe is a delta (no light sampling at this surface).
-  virtual bool isDelta() const = 0;
-  // True if some lobe is non-delta: photons are stored here.
-  bool hasDiffuse() const { return !isDelta(); }
+  bool isDelta() const { return lobes() == kDeltaLobe; }
+  // True if there is a diffuse lobe: photons are stored here.
+  bool hasDiffuse() const { return (lobes() & kDiffuseLobe) != 0; }
+  // True if some lobe is glossy or delta: camera paths of the photon mapper go on here.
+  bool hasSpecular() const { return (lobes() & (kGlossyLobe | kDeltaLobe)) != 0; }
   virtual std::string describe() const = 0;
   std::string id;
 };
@@ -38,18 +67,19 @@ class BSDF {
 // Base of the purely specular BSDFs: no non-delta lobe to evaluate or sample by pdf.
 class SpecularBSDF : public BSDF {
  public:
-  Color eval(const Vec3&, const Vec3&, TransportMode) const override { return Color(0.0f); }
-  float pdf(const Vec3&, const Vec3&) const override { return 0; }
-  bool isDelta() const override { return true; }
+  Color eval(const Vec3&, const Vec3&, const BSDFContext&) const override { return Color(0.0f); }
+  float pdf(const Vec3&, const Vec3&, const BSDFContext& = {}) const override { return 0; }
+  unsigned lobes() const override { return kDeltaLobe; }
 };
 
 class DiffuseBSDF final : public BSDF {
  public:
   explicit DiffuseBSDF(const Color& reflectance) : r_(reflectance) {}
-  Color eval(const Vec3& wo, const Vec3& wi, TransportMode) const override;
-  float pdf(const Vec3& wo, const Vec3& wi) const override;
-  bool sample(const Vec3& wo, Vec2 u, float, TransportMode, BSDFSample& out) const override;
-  bool isDelta() const override { return false; }
+  Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
+  float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
+  bool sample(const Vec3& wo, Vec2 u, float, const BSDFContext& ctx,
+              BSDFSample& out) const override;
+  unsigned lobes() const override { return kDiffuseLobe; }
   std::string describe() const override;
 
  private:
@@ -61,7 +91,7 @@ class DielectricBSDF final : public SpecularBSDF {
  public:
   DielectricBSDF(float eta, const Color& specR, const Color& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
-  bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   std::string describe() const override;
   float eta() const { return eta_; }
@@ -76,7 +106,7 @@ class ThinDielectricBSDF final : public SpecularBSDF {
  public:
   ThinDielectricBSDF(float eta, const Color& specR, const Color& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
-  bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   std::string describe() const override;
 
@@ -91,7 +121,7 @@ class ConductorBSDF final : public SpecularBSDF {
  public:
   ConductorBSDF(const Color& eta, const Color& k, const Color& specR, bool perfectMirror)
       : eta_(eta), k_(k), specR_(specR), mirror_(perfectMirror) {}
-  bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   std::string describe() const override;
 
@@ -105,11 +135,11 @@ class ConductorBSDF final : public SpecularBSDF {
 class PlasticBSDF final : public BSDF {
  public:
   PlasticBSDF(float eta, const Color& diffuse, const Color& specular, bool nonlinear);
-  Color eval(const Vec3& wo, const Vec3& wi, TransportMode mode) const override;
-  float pdf(const Vec3& wo, const Vec3& wi) const override;
-  bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
+  float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
+  bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
-  bool isDelta() const override { return false; }
+  unsigned lobes() const override { return kDiffuseLobe | kDeltaLobe; }
   std::string describe() const override;
 
  private:
@@ -123,11 +153,11 @@ class PlasticBSDF final : public BSDF {
 class TwoSidedBSDF final : public BSDF {
  public:
   explicit TwoSidedBSDF(std::shared_ptr<const BSDF> inner) : inner_(std::move(inner)) {}
-  Color eval(const Vec3& wo, const Vec3& wi, TransportMode mode) const override;
-  float pdf(const Vec3& wo, const Vec3& wi) const override;
-  bool sample(const Vec3& wo, Vec2 u, float uLobe, TransportMode mode,
+  Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
+  float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
+  bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
-  bool isDelta() const override { return inner_->isDelta(); }
+  unsigned lobes() const override { return inner_->lobes(); }
   std::string describe() const override { return "twosided(" + inner_->describe() + ")"; }
 
  private:

@@ -1,0 +1,286 @@
+// The rough BSDFs (scene/rough_bsdfs.h): each sampling routine against its pdf()
+// (chi-square over the whole sphere), sample weights against eval() / pdf(), energy
+// (white furnace: the albedo never exceeds 1 and reaches the smooth limit), reciprocity
+// (and the adjoint relation of radiance and importance for refraction), lobe masks.
+#include "scene/rough_bsdfs.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "bsdf_util.h"
+#include "chi2.h"
+#include "core/rng.h"
+#include "core/sampling.h"
+#include "scene/fresnel.h"
+
+namespace haze {
+namespace {
+using namespace bsdftest;
+using Type = MicrofacetDistribution::Type;
+
+constexpr int kSamples = 300000;
+
+struct Stats {
+  chi2::MeanEstimate albedo[3];
+  double transmitted = 0;
+  Color evalIntegral;
+};
+
+// Polar cells for a whole-sphere test: fine near both poles' lobes and the mirror and
+// refraction directions, by mixing in the sample's own distribution.
+std::vector<double> edgesFrom(const std::vector<double>& cosines, int n) {
+  std::vector<double> sorted = cosines;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> e = chi2::uniformEdges(-1.0, 1.0, n / 2);
+  for (int k = 1; k < n / 2; ++k) e.push_back(sorted[sorted.size() * size_t(k) / size_t(n / 2)]);
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end(), [](double a, double b) { return b - a < 1e-4; }),
+          e.end());
+  e.front() = -1.0;
+  e.back() = 1.0;
+  return e;
+}
+
+// Samples the BSDF from wo in `mode`; checks every sample against pdf() and eval(),
+// chi-square tests the directions, and returns the mean weights and eval's integral.
+Stats check(const BSDF& bsdf, const Vec3& wo, TransportMode mode, uint64_t seed,
+            const std::string& what, bool chiSquare = true) {
+  Stats st;
+  Rng rng(seed);
+  std::vector<Vec3> dirs;
+  dirs.reserve(kSamples);
+  int bad = 0, failed = 0, wrongSide = 0;
+  const BSDFContext ctx(mode);
+  for (int i = 0; i < kSamples; ++i) {
+    BSDFSample s;
+    if (!bsdf.sample(wo, rng.next2D(), rng.next1D(), ctx, s)) {
+      ++failed;
+      for (auto& a : st.albedo) a.add(0);
+      continue;
+    }
+    if (s.delta) ADD_FAILURE() << what << ": a delta sample from a rough BSDF";
+    if ((s.wi.z * wo.z < 0) != s.transmitted) ++wrongSide;
+    st.transmitted += s.transmitted;
+    bad += sampleMismatches(bsdf, wo, s, ctx);
+    for (int c = 0; c < 3; ++c) st.albedo[c].add(s.weight[c]);
+    dirs.push_back(s.wi);
+  }
+  EXPECT_EQ(bad, 0) << what << ": pdf or weight of sample() disagrees with pdf() / eval()";
+  EXPECT_EQ(wrongSide, 0) << what << ": 'transmitted' disagrees with the side of wi";
+  st.transmitted /= kSamples;
+  std::vector<double> cosines;
+  for (const Vec3& d : dirs) cosines.push_back(d.z);
+  if (chiSquare) {
+    chi2::SphereTest t(Frame(), edgesFrom(cosines, 40), 40);
+    for (const Vec3& d : dirs) t.add(d);
+    t.addOther(failed);
+    t.computeExpected([&](const Vec3& w) { return bsdf.pdf(wo, w, ctx); });
+    chi2::expectPassed(t.run(), what);
+  }
+  for (int c = 0; c < 3; ++c)
+    st.evalIntegral[c] =
+        float(chi2::integrateSphere([&](const Vec3& w) { return bsdf.eval(wo, w, ctx)[c]; },
+                                    Frame(), edgesFrom(cosines, 40), 1e-6));
+  // The mean weight estimates the integral of eval: both are the directional albedo.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(st.albedo[c].mean(), st.evalIntegral[c],
+                4 * st.albedo[c].standardError() + 2e-3 * st.evalIntegral[c] + 1e-5)
+        << what << " channel " << c;
+  return st;
+}
+
+const Color kEta(0.2f, 0.92f, 1.1f), kK(3.9f, 2.45f, 2.14f);
+
+TEST(RoughConductorBSDF, SamplingEnergyReciprocity) {
+  int k = 0;
+  for (Type type : {Type::Beckmann, Type::GGX})
+    for (auto [au, av] : {std::pair{0.2f, 0.2f}, std::pair{0.1f, 0.5f}}) {
+      MicrofacetDistribution d(type, au, av);
+      RoughConductorBSDF metal(d, kEta, kK, Color(1.0f), false),
+          white(d, {}, {}, Color(1.0f), true);
+      for (float cosO : {0.8f, 0.15f}) {
+        std::string what = fmt::format("roughconductor {} cos_o={}", d.describe(), cosO);
+        Vec3 wo = dirFromCos(cosO, 0.3 + k);
+        Stats st = check(metal, wo, TransportMode::Radiance, mixSeed(901, k++), what);
+        // Furnace: with F = 1 the albedo is the unmasked fraction, at most 1, and near 1
+        // when smooth and steep.
+        Stats w =
+            check(white, wo, TransportMode::Radiance, mixSeed(902, k), what + " white", false);
+        EXPECT_LE(w.albedo[0].mean(), 1.0 + 4 * w.albedo[0].standardError()) << what;
+        // (GGX's long tails send several percent below the horizon even at alpha = 0.2.)
+        if (type == Type::Beckmann && au <= 0.2f && av <= 0.2f && cosO > 0.3f) {
+          EXPECT_GT(w.albedo[0].mean(), 0.97) << what;
+        }
+        for (int c = 0; c < 3; ++c) EXPECT_LE(st.albedo[c].mean(), w.albedo[c].mean() + 1e-3);
+      }
+      Rng rng(903);
+      for (int i = 0; i < 200; ++i) {
+        Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
+        Color fab = metal.eval(a, b, TransportMode::Radiance) / b.z;
+        Color fba = metal.eval(b, a, TransportMode::Radiance) / a.z;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(fab[c], fba[c], 1e-4 * (1 + fab[c]));
+      }
+      // One-sided, and the glossy lobe is all it has.
+      BSDFSample s;
+      EXPECT_FALSE(metal.sample(Vec3(0, 0.6f, -0.8f), {0.5f, 0.5f}, 0.5f, {}, s));
+      BSDFContext diffuseOnly(TransportMode::Radiance, kDiffuseLobe);
+      EXPECT_TRUE(metal.eval(Vec3(0, 0, 1), Vec3(0, 0, 1), diffuseOnly).isBlack());
+      EXPECT_FALSE(metal.sample(Vec3(0, 0, 1), {0.5f, 0.5f}, 0.5f, diffuseOnly, s));
+    }
+}
+
+TEST(RoughDielectricBSDF, SamplingEnergyAdjoint) {
+  int k = 0;
+  for (Type type : {Type::Beckmann, Type::GGX})
+    for (auto [au, av] : {std::pair{0.15f, 0.15f}, std::pair{0.1f, 0.4f}}) {
+      MicrofacetDistribution d(type, au, av);
+      RoughDielectricBSDF glass(d, 1.5f, Color(1.0f), Color(1.0f));
+      for (float side : {1.0f, -1.0f})
+        for (float cosO : {0.9f, 0.35f}) {
+          std::string what =
+              fmt::format("roughdielectric {} side={} cos_o={}", d.describe(), side, cosO);
+          Vec3 wo = dirFromCos(cosO, 0.7 + k);
+          wo.z *= side;
+          for (TransportMode mode : {TransportMode::Importance, TransportMode::Radiance}) {
+            // The sampling is the same in both modes: one chi-square test.
+            Stats st = check(glass, wo, mode, mixSeed(911, k++, int(mode)), what,
+                             mode == TransportMode::Importance);
+            // Importance is flux: at most what arrives, near all of it when smooth.
+            if (mode == TransportMode::Importance) {
+              EXPECT_LE(st.albedo[0].mean(), 1.0 + 4 * st.albedo[0].standardError()) << what;
+              if (type == Type::Beckmann && av <= 0.15f && cosO > 0.5f) {
+                EXPECT_GT(st.albedo[0].mean(), 0.97) << what;
+              }
+            }
+          }
+        }
+      // The adjoint: importance f*(wo, wi) is radiance f(wi, wo), on either side.
+      Rng rng(913);
+      for (int i = 0; i < 400; ++i) {
+        Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
+        if (i % 2) b.z = -b.z;
+        if (i % 4 > 1) a.z = -a.z, b.z = -b.z;
+        float fImp = glass.eval(a, b, TransportMode::Importance).g / std::abs(b.z);
+        float fRad = glass.eval(b, a, TransportMode::Radiance).g / std::abs(a.z);
+        EXPECT_NEAR(fImp, fRad, 2e-4 * (1 + fImp)) << "a=" << a.z << " b=" << b.z;
+      }
+    }
+}
+
+TEST(RoughDielectricBSDF, SmoothLimitSplitsByFresnel) {
+  // At alpha = 0.001 the interface is nearly smooth: the fraction transmitted is 1 - F.
+  MicrofacetDistribution d(Type::GGX, 1e-3f, 1e-3f);
+  RoughDielectricBSDF glass(d, 1.5f, Color(1.0f), Color(1.0f));
+  for (float cosO : {0.95f, 0.5f, -0.8f}) {
+    Vec3 wo = dirFromCos(std::abs(cosO), 0.2);
+    if (cosO < 0) wo.z = -wo.z;
+    Rng rng(921);
+    int n = 100000, t = 0;
+    for (int i = 0; i < n; ++i) {
+      BSDFSample s;
+      if (glass.sample(wo, rng.next2D(), rng.next1D(), TransportMode::Importance, s))
+        t += s.transmitted;
+    }
+    double T = 1.0 - fresnelReference(wo.z, 1.5);
+    EXPECT_NEAR(double(t) / n, T, 4 * std::sqrt(T * (1 - T) / n) + 2e-3) << "cos_o=" << cosO;
+  }
+}
+
+TEST(RoughPlasticBSDF, SamplingEnergyReciprocity) {
+  int k = 0;
+  for (Type type : {Type::Beckmann, Type::GGX})
+    for (float alpha : {0.05f, 0.3f}) {
+      MicrofacetDistribution d(type, alpha, alpha);
+      RoughPlasticBSDF plastic(d, 1.49f, Color(0.8f, 0.4f, 0.1f), Color(1.0f), false);
+      RoughPlasticBSDF white(d, 1.5f, Color(1.0f), Color(1.0f), false);
+      for (float cosO : {0.9f, 0.4f}) {
+        std::string what = fmt::format("roughplastic {} cos_o={}", d.describe(), cosO);
+        Vec3 wo = dirFromCos(cosO, 1.3 + k);
+        check(plastic, wo, TransportMode::Radiance, mixSeed(931, k++), what);
+        Stats w =
+            check(white, wo, TransportMode::Radiance, mixSeed(932, k), what + " white", false);
+        EXPECT_LE(w.albedo[1].mean(), 1.0 + 4 * w.albedo[1].standardError()) << what;
+        // A nearly smooth white plastic loses little (the smooth one loses nothing).
+        if (alpha < 0.1f) {
+          EXPECT_GT(w.albedo[1].mean(), 0.95) << what;
+        }
+        // Each lobe alone: sampled within its mask, consistent with its own pdf.
+        for (unsigned lobe : {unsigned(kDiffuseLobe), unsigned(kGlossyLobe)}) {
+          BSDFContext only(TransportMode::Radiance, lobe);
+          Rng rng(mixSeed(933, k, lobe));
+          int bad = 0;
+          for (int i = 0; i < 2000; ++i) {
+            BSDFSample s;
+            if (!plastic.sample(wo, rng.next2D(), rng.next1D(), only, s)) continue;
+            if (s.lobe != lobe) ++bad;
+            bad += sampleMismatches(plastic, wo, s, only);
+          }
+          EXPECT_EQ(bad, 0) << what << " lobe " << lobe;
+        }
+        // The lobes add up to the whole.
+        Vec3 wi = dirFromCos(0.6, 2.0);
+        Color sum = plastic.eval(wo, wi, {TransportMode::Radiance, kDiffuseLobe}) +
+                    plastic.eval(wo, wi, {TransportMode::Radiance, kGlossyLobe});
+        expectColorNear(sum, plastic.eval(wo, wi, {}), 1e-6);
+      }
+      Rng rng(934);
+      for (int i = 0; i < 200; ++i) {
+        Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
+        float fab = plastic.eval(a, b, {}).r / b.z, fba = plastic.eval(b, a, {}).r / a.z;
+        EXPECT_NEAR(fab, fba, 1e-4 * (1 + fab));
+      }
+    }
+}
+
+TEST(RoughPlasticBSDF, TransmittanceHasTheSmoothLimit) {
+  // A nearly smooth coating transmits 1 - F, and its diffuse average is 1 - F_dr.
+  MicrofacetDistribution d(Type::Beckmann, 1e-3f, 1e-3f);
+  for (float eta : {1.5f, 1.0f / 1.5f}) {
+    RoughTransmittance t(d, eta);
+    for (float mu : {1.0f, 0.7f, 0.3f})
+      EXPECT_NEAR(t.eval(mu), 1.0 - fresnelReference(mu, eta), 3e-3) << "eta=" << eta;
+    EXPECT_NEAR(t.diffuse(), 1.0 - fresnelDiffuseReflectance(eta), 5e-3) << "eta=" << eta;
+  }
+  // Rougher coatings transmit less at grazing angles than a masked-free interface would
+  // suggest, never more than the energy arriving.
+  RoughTransmittance rough(MicrofacetDistribution(Type::GGX, 0.5f, 0.5f), 1.5f);
+  for (float mu = 0.05f; mu <= 1.0f; mu += 0.05f) {
+    EXPECT_GE(rough.eval(mu), 0.0f);
+    EXPECT_LE(rough.eval(mu), 1.0f);
+  }
+}
+
+TEST(RoughDiffuseBSDF, SamplingEnergyAndClosedForms) {
+  int k = 0;
+  for (bool fast : {true, false})
+    for (float alpha : {0.0f, 0.3f, 0.8f}) {
+      const Color R(0.8f, 0.5f, 0.2f);
+      RoughDiffuseBSDF bsdf(R, alpha, fast);
+      std::string what = fmt::format("roughdiffuse alpha={} fast={}", alpha, fast);
+      for (float cosO : {0.9f, 0.3f}) {
+        Stats st =
+            check(bsdf, dirFromCos(cosO, 0.5), TransportMode::Radiance, mixSeed(941, k++), what);
+        for (int c = 0; c < 3; ++c) EXPECT_LE(st.albedo[c].mean(), 1.0) << what;
+      }
+      // alpha = 0 is Lambert.
+      Vec3 wo = dirFromCos(0.6, 0.2), wi = dirFromCos(0.3, 2.5);
+      if (alpha == 0) expectColorNear(bsdf.eval(wo, wi, {}), R * (wi.z * kInvPi), 1e-6, what);
+      // At normal viewing beta = 0: f = rho / pi (C1 + [full model] rho 0.17 s2 / (s2 + 0.13)).
+      double s2 = alpha * alpha / 2.0, C1 = 1.0 - 0.5 * s2 / (s2 + 0.33);
+      double inter = fast ? 0.0 : 0.17 * s2 / (s2 + 0.13);
+      Color f = bsdf.eval(Vec3(0, 0, 1), wi, {}) / wi.z;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(f[c], R[c] * (C1 + R[c] * inter) / M_PI, 1e-5) << what;
+      // Reciprocal.
+      Rng rng(942);
+      for (int i = 0; i < 200; ++i) {
+        Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
+        float fab = bsdf.eval(a, b, {}).r / b.z, fba = bsdf.eval(b, a, {}).r / a.z;
+        EXPECT_NEAR(fab, fba, 1e-5 * (1 + fab)) << what;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace haze
