@@ -46,6 +46,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(ZLIB REQUIRED)  # .serialized meshes (zlib1g-dev)
 find_package(CLI11 QUIET)
 # OpenVDB (and the header-only NanoVDB) from Debian: plain library lookup, since its
 # FindOpenVDB module brings its own FindTBB.
@@ -96,7 +97,7 @@ add_library(hazelib STATIC ${HAZE_SOURCES})
 target_include_directories(hazelib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(hazelib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(hazelib PUBLIC embree TBB::tbb PkgConfig::OIIO pugixml::pugixml
-  fmt::fmt tinyobjloader::tinyobjloader ${OPENVDB_LIBRARY} PkgConfig::IMATH)
+  fmt::fmt tinyobjloader::tinyobjloader ZLIB::ZLIB ${OPENVDB_LIBRARY} PkgConfig::IMATH)
 target_include_directories(hazelib PRIVATE ${OPENVDB_INCLUDE_DIR} ${NANOVDB_INCLUDE_DIR})
 
 add_executable(haze src/app/main.cpp)

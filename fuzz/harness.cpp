@@ -1,6 +1,7 @@
 #include "harness.h"
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "io/scene_loader.h"
+#include "io/serialized_reader.h"
 #include "io/vol_io.h"
 #include "scene/properties.h"
 
@@ -91,6 +93,27 @@ void meshFile(const uint8_t* data, size_t size) {
       loadPly(p.string(), {"scene.xml", 1});
     else
       loadObj(p.string(), {"scene.xml", 1});
+  } catch (const InputError&) {
+  }
+}
+
+void serializedFile(const uint8_t* data, size_t size) {
+  fs::path p = fs::path(workDir()) / "input.serialized";
+  writeFile(p, data, size);
+  for (int index : {0, 1}) {
+    try {
+      loadSerialized(p.string(), index, {"scene.xml", 1});
+    } catch (const InputError&) {
+    }
+  }
+  uLongf packed = compressBound(uLong(size));
+  std::vector<unsigned char> file(4 + packed);
+  const unsigned char header[4] = {0x1C, 0x04, 0x04, 0x00};  // 0x041C, version 4
+  std::memcpy(file.data(), header, 4);
+  if (compress2(file.data() + 4, &packed, data, uLong(size), 1) != Z_OK) return;
+  writeFile(p, file.data(), 4 + packed);
+  try {
+    loadSerialized(p.string(), 0, {"scene.xml", 1});
   } catch (const InputError&) {
   }
 }

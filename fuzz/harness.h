@@ -18,6 +18,10 @@ void sceneFile(const uint8_t* data, size_t size);
 void volFile(const uint8_t* data, size_t size);
 // A mesh: the first byte picks OBJ (even) or PLY (odd), the rest is the file.
 void meshFile(const uint8_t* data, size_t size);
+// A Mitsuba .serialized mesh file, read as its mesh 0 and as its mesh 1; then the same
+// bytes as the decompressed data of a version 4 mesh (behind a header, compressed with
+// zlib), so that what follows the decompression is fuzzed directly too.
+void serializedFile(const uint8_t* data, size_t size);
 // A command line: arguments separated by newlines or NULs, parsed as `haze` parses
 // them; -D and -P values go through the scene define and integrator parameter parsers.
 // Nothing is run.

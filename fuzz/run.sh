@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# fuzz/run.sh BUILD SECONDS [TARGET...]: runs each libFuzzer target (default: all four)
+# fuzz/run.sh BUILD SECONDS [TARGET...]: runs each libFuzzer target (default: all five)
 # for SECONDS on one core, from its seed corpus (fuzz/seeds/TARGET, plus the shipped
 # scenes and test scenes for `scene`), growing a working corpus under out/fuzz/TARGET.
 # A crash, leak, sanitizer report or hang (10 s per input) stops the target and leaves
@@ -11,7 +11,7 @@ build=$1
 secs=$2
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene vol mesh cli)
+[ ${#targets[@]} -gt 0 ] || targets=(scene vol mesh cli serialized)
 mkdir -p out/fuzz/findings
 status=0
 for t in "${targets[@]}"; do

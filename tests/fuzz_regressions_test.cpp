@@ -33,7 +33,8 @@ TEST(FuzzRegressions, SeedsAndFindingsEndCleanly) {
   } targets[] = {{"scene", fuzz::sceneFile},
                  {"vol", fuzz::volFile},
                  {"mesh", fuzz::meshFile},
-                 {"cli", fuzz::commandLine}};
+                 {"cli", fuzz::commandLine},
+                 {"serialized", fuzz::serializedFile}};
   for (const auto& t : targets) {
     int count = 0;
     replay(root / "fuzz" / "seeds" / t.name, t.fn, count);

@@ -32,9 +32,9 @@ TEST_F(LoaderTest, UnknownElement) {
 
 TEST_F(LoaderTest, UnknownAndUnsupportedPluginTypes) {
   expectBodyError("<bsdf type=\"difuse\"/>", "difuse", {"unknown bsdf type 'difuse'", "'diffuse'"});
-  expectBodyError("<bsdf type=\"roughconductor\"/>", "rough",
-                  {"unsupported bsdf type 'roughconductor'", "conductor"});
-  expectBodyError("<shape type=\"serialized\"/>", "serialized", {"unsupported shape type"});
+  expectBodyError("<bsdf type=\"roughcoating\"/>", "rough",
+                  {"unsupported bsdf type 'roughcoating'", "roughconductor"});
+  expectBodyError("<shape type=\"shapegroup\"/>", "shapegroup", {"unsupported shape type"});
   expectBodyError("<sensor type=\"thinlens\"/>", "thinlens", {"unsupported sensor type"});
   expectBodyError("<emitter type=\"envmap\"/>", "envmap", {"unsupported emitter type"});
   expectBodyError("<medium type=\"heterogeneous\"/>", "hetero",

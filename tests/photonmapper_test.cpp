@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "air_light.h"
+#include "chi2.h"
 #include "integrators/render.h"
 #include "integrators/volpath.h"
 #include "io/image_compare.h"
@@ -237,6 +238,79 @@ TEST(PhotonMapper, CausticsThroughGlassAgreeWithVolPath) {
   EXPECT_NEAR(c / r, 1.0, 0.08);
   EXPECT_LT(without, 0.5 * r);
   EXPECT_LT(std::abs(d.meanBias), 0.03 * refMean);
+}
+
+TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
+  // A rough gold sphere (GGX, alpha 0.2) on a rough plastic floor under a spot light in
+  // fog (tests/data/glossy_fog.xml, 16x16): camera paths continue through the glossy
+  // lobes, photons are stored only where there is a diffuse lobe (the floor) and read
+  // through it.
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/glossy_fog.xml", {{"res", "16"}});
+  Properties vp("integrator", "volpath", {});
+  VolPathIntegrator volpath(vp);
+  test::StatImage ref = test::renderStats(*scene, volpath, 16384, 1);
+  auto pm = photonMapper({{"volumePhotons", 100000},
+                          {"globalPhotons", 100000},
+                          {"causticPhotons", 0},
+                          {"glossySamples", 4}});
+  // Means over the image and over the pixels that see the sphere (everything there
+  // arrives through the glossy lobe). The photon map's error is correlated over the
+  // image (one photon set per render), so its standard error comes from the spread of
+  // independent renders.
+  std::vector<bool> seesSphere;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      SurfaceHit hit;
+      Ray r = scene->camera->generateRay({x + 0.5f, y + 0.5f});
+      seesSphere.push_back(scene->intersect(r, hit) && hit.shape->type == "sphere");
+    }
+  struct Region {
+    double ref = 0, refVar = 0;
+    chi2::MeanEstimate pm;
+    int n = 0;
+  } all, sphere;
+  for (size_t i = 0; i < ref.px.size(); ++i)
+    for (Region* r : {&all, seesSphere[i] ? &sphere : nullptr}) {
+      if (!r) continue;
+      r->ref += ref.px[i].mean.g;
+      r->refVar += double(ref.px[i].stdErr.g) * ref.px[i].stdErr.g;
+      ++r->n;
+    }
+  const int renders = 6;
+  for (int k = 0; k < renders; ++k) {
+    Image img = render(*scene, *pm, 16, 2 + uint64_t(k));
+    double a = 0, b = 0;
+    for (size_t i = 0; i < img.pixels.size(); ++i) {
+      a += img.pixels[i].g;
+      if (seesSphere[i]) b += img.pixels[i].g;
+    }
+    all.pm.add(a);
+    sphere.pm.add(b);
+    if (k > 0) continue;
+    // No photon on the sphere (its BSDF has no diffuse lobe); the floor holds them all.
+    const Vec3 centre(0, 0.7f, 0);
+    size_t onSphere = 0, onFloor = 0;
+    for (const Photon& p : pm->photons().maps[kGlobalMap].photons()) {
+      onSphere += std::abs(length(p.p - centre) - 0.7f) < 1e-3f;
+      onFloor += std::abs(p.p.y) < 1e-3f;
+    }
+    EXPECT_EQ(onSphere, 0u);
+    EXPECT_EQ(onFloor, pm->photons().maps[kGlobalMap].size());
+  }
+  ASSERT_GT(sphere.n, 10);
+  auto rel = [](const Region& r) { return r.pm.mean() / r.ref - 1.0; };
+  auto sigma = [](const Region& r) {
+    double se = r.pm.standardError();
+    return std::sqrt(r.refVar + se * se) / r.ref;
+  };
+  std::printf(
+      "[ figures  ] glossy fog: photon map vs volpath, image mean %+.2f%% (standard error "
+      "%.2f%%), the sphere's %d pixels %+.2f%% (%.2f%%)\n",
+      100 * rel(all), 100 * sigma(all), sphere.n, 100 * rel(sphere), 100 * sigma(sphere));
+  // Within 4 standard errors, plus 2% for the density estimation's blur.
+  EXPECT_LT(std::abs(rel(all)), 4 * sigma(all) + 0.02);
+  EXPECT_LT(std::abs(rel(sphere)), 4 * sigma(sphere) + 0.02);
 }
 
 TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/plugins.h"
 #include "test_files.h"
 
 namespace haze {
@@ -101,6 +102,25 @@ TEST(PluginTable, SceneFormatDocumentCarriesTheTable) {
   ASSERT_NE(b, std::string::npos);
   EXPECT_EQ(doc.substr(a + begin.size(), b - a - begin.size()), r.out)
       << "run: build/haze plugins --markdown, and paste it between the markers";
+}
+
+}  // namespace
+}  // namespace haze
+
+namespace haze {
+namespace {
+
+TEST(PluginTable, AgreesWithTheBuildersRegistries) {
+  // The types the loader builds (its registries) are the ones the table calls supported
+  // or substituted, element by element, and every table element the loader knows.
+  for (const std::string& element : loader::pluginElements()) {
+    auto built = loader::supportedTypes(element);
+    if (!built) continue;  // integrators: any type
+    std::set<std::string> registry(built->begin(), built->end()), table;
+    for (const PluginInfo& p : pluginTable())
+      if (p.element == element && p.status != PluginStatus::Unsupported) table.insert(p.type);
+    EXPECT_EQ(registry, table) << "<" << element << ">";
+  }
 }
 
 }  // namespace

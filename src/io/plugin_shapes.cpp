@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
+#include "core/log.h"
 #include "io/mesh_io.h"
 #include "io/plugins.h"
+#include "io/serialized_reader.h"
 
 namespace haze::loader {
 
@@ -39,6 +42,9 @@ TriangleMesh loadMeshFile(const PluginSpec& s) {
   if (!path)
     throwInput(at, "mesh file '{}' not found (looked next to {} and in the working directory)",
                name, at.file);
+  if (s.type == "serialized")
+    return loadSerialized(*path,
+                          p.getIntInRange("shapeIndex", 0, 0, std::numeric_limits<int>::max()), at);
   return s.type == "obj" ? loadObj(*path, at) : loadPly(*path, at);
 }
 
@@ -65,7 +71,7 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
     shape.flipNormals = flip;
   } else {
     TriangleMesh mesh;
-    if (s.type == "obj" || s.type == "ply") {
+    if (s.type == "obj" || s.type == "ply" || s.type == "serialized") {
       mesh = loadMeshFile(s);
       bool faceNormals = p.getBool("faceNormals", false);
       if (s.type == "obj") {
@@ -73,6 +79,21 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
           p.fail("shapeIndex", "is not supported: haze loads every object of the file as one mesh");
         if (p.getBool("flipTexCoords", true))
           for (auto& uv : mesh.uvs) uv.y = 1.0f - uv.y;
+      }
+      // Mitsuba rebuilds a mesh's normals for maxSmoothAngle (dropping the file's); haze
+      // smooths over all angles, with one line saying so (an error with --strict, as
+      // for every parameter haze ignores).
+      if (s.type == "serialized" && p.has("maxSmoothAngle")) {
+        if (faceNormals)
+          p.fail("maxSmoothAngle", "cannot be given with faceNormals (as in Mitsuba)");
+        std::string msg = fmt::format(
+            "{}: parameter 'maxSmoothAngle' is not honoured: haze smooths the normals over all "
+            "angles",
+            p.pluginName());
+        if (p.strict())
+          throw InputError(p.locOf("maxSmoothAngle"), msg + " (an error with --strict)");
+        logWarning(fmt::format("{}: {}", p.locOf("maxSmoothAngle").str(), msg));
+        mesh.normals.clear();
       }
       if (faceNormals)
         mesh.normals.clear();

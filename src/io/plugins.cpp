@@ -26,14 +26,9 @@ struct TypeTable {
 
 const std::vector<TypeTable>& typeTables() {
   static const std::vector<TypeTable> tables = {
-      {"bsdf",
-       {"diffuse", "dielectric", "thindielectric", "conductor", "plastic", "twosided", "null"},
-       {"roughdiffuse", "roughdielectric", "roughconductor", "roughplastic", "coating",
-        "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf", "blendbsdf", "mask",
-        "difftrans", "hk", "irawan"}},
       {"shape",
-       {"obj", "ply", "rectangle", "cube", "disk", "sphere"},
-       {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"}},
+       {"obj", "ply", "serialized", "rectangle", "cube", "disk", "sphere"},
+       {"shapegroup", "instance", "hair", "heightfield", "cylinder"}},
       {"medium", {"homogeneous", "heterogeneous"}, {}},
       {"volume", {"constvolume", "gridvolume", "vdbvolume"}, {"hgridvolume", "volcache"}},
       {"phase",
@@ -50,7 +45,10 @@ const std::vector<TypeTable>& typeTables() {
       // mitchell, catmullrom and lanczos are accepted with a warning (gaussian instead).
       {"rfilter", {"box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos"}, {}},
       // Every Mitsuba sampler is accepted; all but independent with a warning.
-      {"sampler", {"independent", "stratified", "ldsampler", "halton", "hammersley", "sobol"}, {}},
+      {"sampler",
+       {"independent", "stratified", "ldsampler", "halton", "hammersley", "sobol", "multijitter",
+        "orthogonal"},
+       {}},
   };
   return tables;
 }
@@ -70,51 +68,6 @@ std::string childDesc(const Child& c) {
   return fmt::format("a <{}>", c.element);
 }
 
-// An index of refraction given as a number (<float>, or a numeric <string>) or as a
-// material name from Mitsuba's table.
-float getIOR(const xml::Params& p, const std::string& name, const std::string& def) {
-  auto kind = p.kindOf(name);
-  float v;
-  if (kind && (*kind == Properties::Kind::Float || *kind == Properties::Kind::Integer)) {
-    v = p.props.getFloat(name);
-  } else {
-    std::string s = p.props.getString(name, def);
-    if (auto named = lookupNamedIOR(s)) {
-      v = *named;
-    } else {
-      char* end = nullptr;
-      double d = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size())
-        p.props.fail(name,
-                     fmt::format("is \"{}\": neither a number nor a known material{}; "
-                                 "known: {}",
-                                 s, suggestion(s, namedIORList()), joinNames(namedIORList())));
-      if (!std::isfinite(d)) p.props.fail(name, "must be a finite number");
-      v = float(d);
-    }
-  }
-  if (!(v > 0))
-    p.props.fail(name, fmt::format("is {}: an index of refraction must be positive", v));
-  return v;
-}
-
-struct ConductorData {
-  const char* name;
-  Color eta, k;
-};
-
-const std::vector<ConductorData>& conductors() {
-  // Mitsuba's spectral data for these metals, reduced to linear sRGB.
-  static const std::vector<ConductorData> table = {
-      {"Cu", {0.200438f, 0.924033f, 1.10221f}, {3.91295f, 2.45285f, 2.14219f}},
-      {"Ag", {0.155265f, 0.116723f, 0.138342f}, {4.82835f, 3.12225f, 2.14696f}},
-      {"Au", {0.143119f, 0.374957f, 1.44248f}, {3.98316f, 2.38572f, 1.60322f}},
-      {"Al", {1.65746f, 0.880369f, 0.521229f}, {9.22387f, 6.26952f, 4.837f}},
-      {"Cr", {4.36968f, 2.9167f, 1.6547f}, {5.20643f, 4.23136f, 3.75495f}},
-  };
-  return table;
-}
-
 }  // namespace
 
 const std::vector<std::string>& pluginElements() {
@@ -124,15 +77,28 @@ const std::vector<std::string>& pluginElements() {
   return names;
 }
 
+std::optional<std::vector<std::string>> supportedTypes(const std::string& element) {
+  auto names = [](const auto& registry) {
+    std::vector<std::string> v;
+    for (const auto& r : registry) v.emplace_back(r.type);
+    return v;
+  };
+  if (element == "bsdf") return names(bsdfRegistry());
+  if (const TypeTable* t = tableFor(element)) return t->supported;
+  return std::nullopt;
+}
+
 void checkPluginType(const std::string& element, const std::string& type, const SourceLoc& loc) {
+  auto supported = supportedTypes(element);
+  if (!supported) return;  // integrator: any type, checked by the integrator layer
+  if (contains(*supported, type)) return;
+  const PluginInfo* info = findPlugin(element, type);
   const TypeTable* t = tableFor(element);
-  if (!t) return;  // integrator: any type, checked by the integrator layer
-  if (contains(t->supported, type)) return;
-  if (contains(t->unsupported, type))
+  if ((info && info->status == PluginStatus::Unsupported) || (t && contains(t->unsupported, type)))
     throwInput(loc, "unsupported {} type '{}'; supported: {}", element, type,
-               joinNames(t->supported));
+               joinNames(*supported));
   throwInput(loc, "unknown {} type '{}'{}; supported: {}", element, type,
-             suggestion(type, t->supported), joinNames(t->supported));
+             suggestion(type, *supported), joinNames(*supported));
 }
 
 std::vector<Child*> takeChildren(PluginSpec& s, const std::string& element) {
@@ -217,79 +183,6 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
     if (!c.used)
       throwInput(c.loc, "<{} type=\"{}\"> cannot contain {}", s.element, s.type, childDesc(c));
   return o;
-}
-
-void Builder::buildBsdf(PluginSpec& s, Object& o) {
-  const Properties& p = s.params.props;
-  std::shared_ptr<BSDF> b;
-  if (s.type == "diffuse") {
-    // Mitsuba's diffuse reads diffuseReflectance when given, else reflectance.
-    const char* name = p.has("diffuseReflectance") ? "diffuseReflectance" : "reflectance";
-    b = std::make_shared<DiffuseBSDF>(getColorInRange(p, name, Color(0.5f), 0, 1));
-  } else if (s.type == "dielectric" || s.type == "thindielectric") {
-    float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
-    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
-    Color t = p.getNonNegativeColor("specularTransmittance", Color(1.0f));
-    if (s.type == "dielectric")
-      b = std::make_shared<DielectricBSDF>(eta, r, t);
-    else
-      b = std::make_shared<ThinDielectricBSDF>(eta, r, t);
-  } else if (s.type == "conductor") {
-    // Mitsuba 3's conductor is a perfect mirror by default, 0.6's copper.
-    std::string material = p.getString("material", s.mitsuba3 ? "none" : "Cu");
-    Color eta, k;
-    bool mirror = false;
-    std::string lower = material;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (lower == "none") {
-      mirror = true;
-      eta = Color(0.0f);
-      k = Color(1.0f);
-    } else {
-      const ConductorData* found = nullptr;
-      std::vector<std::string> names = {"none"};
-      for (const auto& c : conductors()) {
-        names.emplace_back(c.name);
-        std::string cn = c.name;
-        std::transform(cn.begin(), cn.end(), cn.begin(),
-                       [](unsigned char ch) { return char(std::tolower(ch)); });
-        if (cn == lower) found = &c;
-      }
-      if (!found)
-        p.fail("material", fmt::format("is \"{}\": not a conductor haze knows{}; known: {} (or "
-                                       "give eta and k)",
-                                       material, suggestion(material, names), joinNames(names)));
-      eta = found->eta;
-      k = found->k;
-    }
-    float extEta = getIOR(s.params, "extEta", "air");
-    if (p.has("eta") || p.has("k")) mirror = false;
-    eta = p.getNonNegativeColor("eta", eta) / extEta;
-    k = p.getNonNegativeColor("k", k) / extEta;
-    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
-    b = std::make_shared<ConductorBSDF>(eta, k, r, mirror);
-  } else if (s.type == "plastic") {
-    float eta = getIOR(s.params, "intIOR", "polypropylene") / getIOR(s.params, "extIOR", "air");
-    Color d = getColorInRange(p, "diffuseReflectance", Color(0.5f), 0, 1);
-    Color r = p.getNonNegativeColor("specularReflectance", Color(1.0f));
-    bool nonlinear = p.getBool("nonlinear", false);
-    b = std::make_shared<PlasticBSDF>(eta, d, r, nonlinear);
-  } else if (s.type == "twosided") {
-    std::vector<Child*> inner = takeChildren(s, "bsdf");
-    if (inner.size() != 1)
-      throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
-                 "<bsdf type=\"twosided\"> wraps exactly one bsdf (found {})", inner.size());
-    if (inner[0]->obj->nullBsdf)
-      throwInput(inner[0]->loc, "<bsdf type=\"twosided\"> cannot wrap a null bsdf");
-    b = std::make_shared<TwoSidedBSDF>(inner[0]->obj->bsdf);
-  } else if (s.type == "null") {
-    o.nullBsdf = true;
-    return;
-  }
-  b->id = s.id;
-  o.bsdf = b;
-  scene_.bsdfs.push_back(b);
 }
 
 void Builder::buildPhase(PluginSpec& s, Object& o) {

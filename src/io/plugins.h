@@ -54,6 +54,9 @@ struct PluginSpec {
 
 // The plugin elements the loader knows.
 const std::vector<std::string>& pluginElements();
+// The types haze builds for an element (its registry), or none for an element of any
+// type (integrator).
+std::optional<std::vector<std::string>> supportedTypes(const std::string& element);
 // Throws for an unknown or unsupported type, before the element's contents are read.
 void checkPluginType(const std::string& element, const std::string& type, const SourceLoc& loc);
 
@@ -61,9 +64,30 @@ void checkPluginType(const std::string& element, const std::string& type, const 
 std::vector<Child*> takeChildren(PluginSpec& s, const std::string& element);
 // At most one child of that element (else an error naming both lines), marked used.
 Child* takeOne(PluginSpec& s, const std::string& element);
+// An index of refraction given as a number (<float>, or a numeric <string>) or as a
+// material name from Mitsuba's table.
+float getIOR(const xml::Params& p, const std::string& name, const std::string& def);
 // A colour parameter with every channel in [lo, hi].
 Color getColorInRange(const Properties& p, const std::string& name, const Color& def, float lo,
                       float hi);
+
+// The plugin types of a kind and their builders: one table per kind, in the file that
+// builds that kind. The table is the list of the types haze supports (checkPluginType
+// and the PluginTable test read it); adding a plugin is its builder and one line here.
+using BsdfBuildFn = std::shared_ptr<BSDF> (*)(PluginSpec&);  // null: the null BSDF
+struct BsdfRegistration {
+  const char* type;
+  BsdfBuildFn build;
+};
+const std::vector<BsdfRegistration>& bsdfRegistry();  // plugin_bsdfs.cpp
+
+template <class Registration>
+const Registration* findRegistration(const std::vector<Registration>& table,
+                                     const std::string& type) {
+  for (const auto& r : table)
+    if (type == r.type) return &r;
+  return nullptr;
+}
 
 class Builder {
  public:

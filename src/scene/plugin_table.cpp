@@ -51,6 +51,37 @@ std::vector<ParamInfo> dielectricParams() {
                used("specularReflectance", "spectrum", "1", "factor on the reflection"),
                used("specularTransmittance", "spectrum", "1", "factor on the transmission")});
 }
+// The microfacet BSDFs' roughness; an isotropic one refuses alphaU != alphaV.
+std::vector<ParamInfo> microfacetParams(bool anisotropic) {
+  auto alpha = [&](const char* name, const char* m3, const char* along) {
+    std::string meaning = std::string("roughness along the ") + along;
+    if (!anisotropic) meaning += "; alphaU and alphaV must agree (isotropic, as in Mitsuba)";
+    ParamInfo p = used(name, "float", "alpha", "");
+    p.meaning = meaning;
+    return renamed(p, m3);
+  };
+  return {used("distribution", "string", "beckmann",
+               "beckmann or ggx (Mitsuba 0.6's phong and as are refused)"),
+          used("alpha", "float", "0.1", "RMS slope of the microfacets, >= 0"),
+          alpha("alphaU", "alpha_u", "tangent"), alpha("alphaV", "alpha_v", "bitangent"),
+          used("sampleVisible", "boolean", "true",
+               "accepted; haze always samples the visible normals (the same expected image)")};
+}
+std::vector<ParamInfo> conductorParams() {
+  return {used("material", "string", "Cu",
+               "Cu, Ag, Au, Al, Cr or none (a perfect mirror); Mitsuba 3's default is none"),
+          used("eta", "spectrum", "", "real part of the index (replaces the material's)"),
+          used("k", "spectrum", "", "imaginary part of the index"),
+          used("extEta", "float or string", "air", "exterior index of refraction"),
+          used("specularReflectance", "spectrum", "1", "factor on the reflection")};
+}
+std::vector<ParamInfo> plasticParams() {
+  return {used("intIOR", "float or string", "polypropylene", "interior index of refraction"),
+          used("extIOR", "float or string", "air", "exterior index of refraction"),
+          used("diffuseReflectance", "spectrum", "0.5", "the substrate's albedo, in [0, 1]"),
+          used("specularReflectance", "spectrum", "1", "factor on the specular reflection"),
+          used("nonlinear", "boolean", "false", "internal scattering darkens the colour")};
+}
 std::vector<ParamInfo> emitterCommon() {
   return {ignored("samplingWeight", "float",
                   "haze chooses lights in proportion to their power; the image is the same")};
@@ -153,29 +184,29 @@ std::vector<PluginInfo> makeTable() {
                     "reflectance")}));
   add("bsdf", "dielectric", dielectricParams());
   add("bsdf", "thindielectric", dielectricParams());
-  add("bsdf", "conductor",
+  add("bsdf", "conductor", join(bsdfCommon(), conductorParams()));
+  add("bsdf", "roughconductor",
+      join(join(bsdfCommon(), microfacetParams(true)), conductorParams()));
+  add("bsdf", "plastic", join(bsdfCommon(), plasticParams()));
+  add("bsdf", "roughplastic", join(join(bsdfCommon(), microfacetParams(false)), plasticParams()));
+  add("bsdf", "roughdielectric", join(microfacetParams(true), dielectricParams()));
+  add("bsdf", "roughdiffuse",
       join(bsdfCommon(),
-           {used("material", "string", "Cu",
-                 "Cu, Ag, Au, Al, Cr or none (a perfect mirror); Mitsuba 3's default is none"),
-            used("eta", "spectrum", "", "real part of the index (replaces the material's)"),
-            used("k", "spectrum", "", "imaginary part of the index"),
-            used("extEta", "float or string", "air", "exterior index of refraction"),
-            used("specularReflectance", "spectrum", "1", "factor on the reflection")}));
-  add("bsdf", "plastic",
-      join(bsdfCommon(),
-           {used("intIOR", "float or string", "polypropylene", "interior index of refraction"),
-            used("extIOR", "float or string", "air", "exterior index of refraction"),
-            used("diffuseReflectance", "spectrum", "0.5", "the substrate's albedo, in [0, 1]"),
-            used("specularReflectance", "spectrum", "1", "factor on the specular reflection"),
-            used("nonlinear", "boolean", "false", "internal scattering darkens the colour")}));
+           {renamed(used("reflectance", "spectrum", "0.5", "albedo, in [0, 1]"), "reflectance"),
+            renamed(used("diffuseReflectance", "spectrum", "",
+                         "another name of reflectance (Mitsuba reads either)"),
+                    "reflectance"),
+            used("alpha", "float", "0.2", "RMS slope of the surface's facets, >= 0"),
+            used("useFastApprox", "boolean", "false",
+                 "Oren and Nayar's qualitative model instead of the full one")}));
   add("bsdf", "twosided",
       join(bsdfCommon(), {child("bsdf", "bsdf", "the BSDF used on both sides")}));
   add("bsdf", "null", bsdfCommon(), S::Supported, "an index-matched boundary (of a medium)");
-  unsupported("bsdf",
-              {"roughdiffuse", "roughdielectric", "roughconductor", "roughplastic", "coating",
-               "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf", "blendbsdf",
-               "mask", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
-              "issue 14");
+  unsupported(
+      "bsdf",
+      {"coating", "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf",
+       "blendbsdf", "mask", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
+      "issue 14");
 
   // --- shape ---
   add("shape", "obj",
@@ -186,6 +217,17 @@ std::vector<PluginInfo> makeTable() {
             ignored("loadMaterials", "boolean", "materials come from the scene file")}));
   add("shape", "ply",
       join(meshParams(), {ignored("srgb", "boolean", "vertex colours are not read")}));
+  {
+    // meshParams() with a maxSmoothAngle of its own: the loader warns about it itself and
+    // replaces the file's normals by smooth ones.
+    std::vector<ParamInfo> params;
+    for (ParamInfo& q : meshParams())
+      if (q.name != "maxSmoothAngle") params.push_back(std::move(q));
+    add("shape", "serialized",
+        join(params, {used("shapeIndex", "integer", "0", "which mesh of the file, >= 0"),
+                      ignored("maxSmoothAngle", "float",
+                              "haze smooths the normals over all angles (replacing the file's)")}));
+  }
   add("shape", "rectangle", shapeCommon());
   add("shape", "disk", shapeCommon());
   add("shape", "cube",
@@ -193,8 +235,7 @@ std::vector<PluginInfo> makeTable() {
   add("shape", "sphere",
       join(shapeCommon(), {used("center", "point", "0, 0, 0", "centre"),
                            used("radius", "float", "1", "radius, > 0")}));
-  unsupported("shape", {"serialized", "shapegroup", "instance", "hair", "heightfield", "cylinder"},
-              "issue 14");
+  unsupported("shape", {"shapegroup", "instance", "hair", "heightfield", "cylinder"}, "issue 14");
 
   // --- medium, volume, phase ---
   add("medium", "homogeneous",

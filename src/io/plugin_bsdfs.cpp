@@ -1,0 +1,256 @@
+// <bsdf>: one builder per plugin type and the table that names them (bsdfRegistry), the
+// only list of the BSDF types haze builds.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "io/plugins.h"
+#include "scene/ior.h"
+#include "scene/rough_bsdfs.h"
+
+namespace haze::loader {
+
+using xml::joinNames;
+using xml::suggestion;
+
+float getIOR(const xml::Params& p, const std::string& name, const std::string& def) {
+  auto kind = p.kindOf(name);
+  float v;
+  if (kind && (*kind == Properties::Kind::Float || *kind == Properties::Kind::Integer)) {
+    v = p.props.getFloat(name);
+  } else {
+    std::string s = p.props.getString(name, def);
+    if (auto named = lookupNamedIOR(s)) {
+      v = *named;
+    } else {
+      char* end = nullptr;
+      double d = std::strtod(s.c_str(), &end);
+      if (s.empty() || end != s.c_str() + s.size())
+        p.props.fail(name,
+                     fmt::format("is \"{}\": neither a number nor a known material{}; "
+                                 "known: {}",
+                                 s, suggestion(s, namedIORList()), joinNames(namedIORList())));
+      if (!std::isfinite(d)) p.props.fail(name, "must be a finite number");
+      v = float(d);
+    }
+  }
+  if (!(v > 0))
+    p.props.fail(name, fmt::format("is {}: an index of refraction must be positive", v));
+  return v;
+}
+
+namespace {
+
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+struct ConductorData {
+  const char* name;
+  Color eta, k;
+};
+
+const std::vector<ConductorData>& conductors() {
+  // Mitsuba's spectral data for these metals, reduced to linear sRGB.
+  static const std::vector<ConductorData> table = {
+      {"Cu", {0.200438f, 0.924033f, 1.10221f}, {3.91295f, 2.45285f, 2.14219f}},
+      {"Ag", {0.155265f, 0.116723f, 0.138342f}, {4.82835f, 3.12225f, 2.14696f}},
+      {"Au", {0.143119f, 0.374957f, 1.44248f}, {3.98316f, 2.38572f, 1.60322f}},
+      {"Al", {1.65746f, 0.880369f, 0.521229f}, {9.22387f, 6.26952f, 4.837f}},
+      {"Cr", {4.36968f, 2.9167f, 1.6547f}, {5.20643f, 4.23136f, 3.75495f}},
+  };
+  return table;
+}
+
+// A conductor's complex index relative to the exterior, from `material` (a preset, or
+// "none": a perfect mirror) and eta / k / extEta, as conductor and roughconductor read it.
+struct ConductorIndex {
+  Color eta, k;
+  bool mirror = false;
+};
+ConductorIndex conductorIndex(const PluginSpec& s) {
+  const Properties& p = s.params.props;
+  // Mitsuba 3's conductors are perfect mirrors by default, 0.6's copper.
+  std::string material = p.getString("material", s.mitsuba3 ? "none" : "Cu");
+  ConductorIndex c;
+  if (lowercase(material) == "none") {
+    c = {Color(0.0f), Color(1.0f), true};
+  } else {
+    const ConductorData* found = nullptr;
+    std::vector<std::string> names = {"none"};
+    for (const auto& d : conductors()) {
+      names.emplace_back(d.name);
+      if (lowercase(d.name) == lowercase(material)) found = &d;
+    }
+    if (!found)
+      p.fail("material", fmt::format("is \"{}\": not a conductor haze knows{}; known: {} (or "
+                                     "give eta and k)",
+                                     material, suggestion(material, names), joinNames(names)));
+    c = {found->eta, found->k, false};
+  }
+  float extEta = getIOR(s.params, "extEta", "air");
+  if (p.has("eta") || p.has("k")) c.mirror = false;
+  c.eta = p.getNonNegativeColor("eta", c.eta) / extEta;
+  c.k = p.getNonNegativeColor("k", c.k) / extEta;
+  return c;
+}
+
+// distribution, alpha (and alphaU / alphaV where the plugin is anisotropic).
+MicrofacetDistribution microfacet(const PluginSpec& s, bool anisotropic) {
+  const Properties& p = s.params.props;
+  std::string name = p.getString("distribution", "beckmann");
+  std::string lower = lowercase(name);
+  MicrofacetDistribution::Type type;
+  if (lower == "beckmann") {
+    type = MicrofacetDistribution::Type::Beckmann;
+  } else if (lower == "ggx") {
+    type = MicrofacetDistribution::Type::GGX;
+  } else if (lower == "phong" || lower == "as") {
+    p.fail("distribution", fmt::format("is \"{}\": haze has the beckmann and ggx distributions "
+                                       "(the image would differ)",
+                                       name));
+  } else {
+    p.fail("distribution", fmt::format("is \"{}\": unknown{}; known: beckmann, ggx", name,
+                                       suggestion(name, {"beckmann", "ggx"})));
+  }
+  float alpha = p.getFloatInRange("alpha", 0.1f, 0.0f, 100.0f);
+  float au = p.getFloatInRange("alphaU", alpha, 0.0f, 100.0f);
+  float av = p.getFloatInRange("alphaV", alpha, 0.0f, 100.0f);
+  if (!anisotropic && au != av)
+    p.fail("alphaV", fmt::format("is {} and alphaU {}: <bsdf type=\"{}\"> is isotropic (as in "
+                                 "Mitsuba)",
+                                 av, au, s.type));
+  p.getBool("sampleVisible", true);
+  return MicrofacetDistribution(type, au, av);
+}
+
+Color reflectance(const Properties& p) {
+  // Mitsuba's diffuse reads diffuseReflectance when given, else reflectance.
+  const char* name = p.has("diffuseReflectance") ? "diffuseReflectance" : "reflectance";
+  return getColorInRange(p, name, Color(0.5f), 0, 1);
+}
+
+std::shared_ptr<BSDF> diffuse(PluginSpec& s) {
+  return std::make_shared<DiffuseBSDF>(reflectance(s.params.props));
+}
+
+std::shared_ptr<BSDF> roughDiffuse(PluginSpec& s) {
+  const Properties& p = s.params.props;
+  Color r = reflectance(p);
+  float alpha = p.getFloatInRange("alpha", 0.2f, 0.0f, 100.0f);
+  return std::make_shared<RoughDiffuseBSDF>(r, alpha, p.getBool("useFastApprox", false));
+}
+
+struct DielectricParams {
+  float eta;
+  Color r, t;
+};
+DielectricParams dielectricParams(PluginSpec& s) {
+  const Properties& p = s.params.props;
+  float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
+  return {eta, p.getNonNegativeColor("specularReflectance", Color(1.0f)),
+          p.getNonNegativeColor("specularTransmittance", Color(1.0f))};
+}
+
+std::shared_ptr<BSDF> dielectric(PluginSpec& s) {
+  DielectricParams d = dielectricParams(s);
+  return std::make_shared<DielectricBSDF>(d.eta, d.r, d.t);
+}
+
+std::shared_ptr<BSDF> thinDielectric(PluginSpec& s) {
+  DielectricParams d = dielectricParams(s);
+  return std::make_shared<ThinDielectricBSDF>(d.eta, d.r, d.t);
+}
+
+std::shared_ptr<BSDF> roughDielectric(PluginSpec& s) {
+  MicrofacetDistribution dist = microfacet(s, true);
+  DielectricParams d = dielectricParams(s);
+  return std::make_shared<RoughDielectricBSDF>(dist, d.eta, d.r, d.t);
+}
+
+std::shared_ptr<BSDF> conductor(PluginSpec& s) {
+  ConductorIndex c = conductorIndex(s);
+  Color r = s.params.props.getNonNegativeColor("specularReflectance", Color(1.0f));
+  return std::make_shared<ConductorBSDF>(c.eta, c.k, r, c.mirror);
+}
+
+std::shared_ptr<BSDF> roughConductor(PluginSpec& s) {
+  MicrofacetDistribution dist = microfacet(s, true);
+  ConductorIndex c = conductorIndex(s);
+  Color r = s.params.props.getNonNegativeColor("specularReflectance", Color(1.0f));
+  return std::make_shared<RoughConductorBSDF>(dist, c.eta, c.k, r, c.mirror);
+}
+
+struct PlasticParams {
+  float eta;
+  Color d, r;
+  bool nonlinear;
+};
+PlasticParams plasticParams(PluginSpec& s) {
+  const Properties& p = s.params.props;
+  float eta = getIOR(s.params, "intIOR", "polypropylene") / getIOR(s.params, "extIOR", "air");
+  return {eta, getColorInRange(p, "diffuseReflectance", Color(0.5f), 0, 1),
+          p.getNonNegativeColor("specularReflectance", Color(1.0f)), p.getBool("nonlinear", false)};
+}
+
+std::shared_ptr<BSDF> plastic(PluginSpec& s) {
+  PlasticParams q = plasticParams(s);
+  return std::make_shared<PlasticBSDF>(q.eta, q.d, q.r, q.nonlinear);
+}
+
+std::shared_ptr<BSDF> roughPlastic(PluginSpec& s) {
+  MicrofacetDistribution dist = microfacet(s, false);
+  PlasticParams q = plasticParams(s);
+  return std::make_shared<RoughPlasticBSDF>(dist, q.eta, q.d, q.r, q.nonlinear);
+}
+
+std::shared_ptr<BSDF> twoSided(PluginSpec& s) {
+  std::vector<Child*> inner = takeChildren(s, "bsdf");
+  if (inner.size() != 1)
+    throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
+               "<bsdf type=\"twosided\"> wraps exactly one bsdf (found {})", inner.size());
+  if (inner[0]->obj->nullBsdf)
+    throwInput(inner[0]->loc, "<bsdf type=\"twosided\"> cannot wrap a null bsdf");
+  return std::make_shared<TwoSidedBSDF>(inner[0]->obj->bsdf);
+}
+
+// null: an index-matched boundary, no BSDF at all.
+std::shared_ptr<BSDF> nullBsdf(PluginSpec&) { return nullptr; }
+
+}  // namespace
+
+const std::vector<BsdfRegistration>& bsdfRegistry() {
+  static const std::vector<BsdfRegistration> r = {
+      {"diffuse", diffuse},
+      {"roughdiffuse", roughDiffuse},
+      {"dielectric", dielectric},
+      {"thindielectric", thinDielectric},
+      {"roughdielectric", roughDielectric},
+      {"conductor", conductor},
+      {"roughconductor", roughConductor},
+      {"plastic", plastic},
+      {"roughplastic", roughPlastic},
+      {"twosided", twoSided},
+      {"null", nullBsdf},
+  };
+  return r;
+}
+
+void Builder::buildBsdf(PluginSpec& s, Object& o) {
+  const BsdfRegistration* r = findRegistration(bsdfRegistry(), s.type);
+  if (!r) throwInput(s.loc, "unknown bsdf type '{}'", s.type);  // checkPluginType said so
+  std::shared_ptr<BSDF> b = r->build(s);
+  if (!b) {
+    o.nullBsdf = true;
+    return;
+  }
+  b->id = s.id;
+  o.bsdf = b;
+  scene_.bsdfs.push_back(b);
+}
+
+}  // namespace haze::loader
