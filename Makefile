@@ -48,7 +48,7 @@ endif
 # readers of untrusted input (spectra and the plugin table too), the photon map and
 # beam query structures, the fuzz regressions. (`make test SANITIZE=address,undefined`
 # runs everything.)
-SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable|Serialized
+SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable|Serialized|Envmap
 test-sanitizers:
 	$(MAKE) test SANITIZE=address,undefined CI= CTEST_ARGS="-R '$(SAN_TESTS)'"
 

@@ -35,16 +35,17 @@ TEST_F(LoaderTest, UnknownAndUnsupportedPluginTypes) {
   expectBodyError("<bsdf type=\"roughcoating\"/>", "rough",
                   {"unsupported bsdf type 'roughcoating'", "roughconductor"});
   expectBodyError("<shape type=\"shapegroup\"/>", "shapegroup", {"unsupported shape type"});
-  expectBodyError("<sensor type=\"thinlens\"/>", "thinlens", {"unsupported sensor type"});
-  expectBodyError("<emitter type=\"envmap\"/>", "envmap", {"unsupported emitter type"});
+  expectBodyError("<sensor type=\"telecentric\"/>", "telecentric", {"unsupported sensor type"});
+  expectBodyError("<emitter type=\"sunsky\"/>", "sunsky", {"unsupported emitter type"});
   expectBodyError("<medium type=\"heterogeneous\"/>", "hetero",
                   {"needs a volume named \"density\""});
   expectBodyError("<medium type=\"heterogeneous\">\n<volume type=\"hgridvolume\"/></medium>",
                   "hgrid", {"unsupported volume type"});
   expectBodyError("<medium type=\"homogeneous\">\n<phase type=\"rayleigh\"/></medium>", "rayleigh",
                   {"unsupported phase type"});
-  expectBodyError("<bsdf type=\"diffuse\">\n<texture type=\"bitmap\" name=\"reflectance\"/></bsdf>",
-                  "<texture", {"textures are not supported yet"});
+  expectBodyError(
+      "<bsdf type=\"diffuse\">\n<texture type=\"gridtexture\" name=\"reflectance\"/></bsdf>",
+      "<texture", {"unsupported texture type 'gridtexture'"});
 }
 
 // With --strict; without, the same names are warnings (mitsuba_compat_test.cpp).

@@ -64,8 +64,10 @@ inline StatImage renderStats(const Scene& scene, Integrator& integrator, int spp
       for (int i = 0; i < spp; ++i) {
         Rng rng(mixSeed(seed, pix, uint64_t(i)));
         Vec2 off = scene.film.filter.sampleOffset(rng);
-        Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
-        Color L = integrator.Li(scene, ray, rng);
+        CameraRay cr =
+            cam.generateRay(cam.sample({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y}, rng));
+        Color L = integrator.Li(scene, cr.ray, rng);
+        if (cr.weight != 1.0f) L *= cr.weight;
         for (int c = 0; c < 3; ++c) {
           s[c] += L[c];
           s2[c] += double(L[c]) * L[c];

@@ -13,6 +13,7 @@
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "scene/fresnel.h"
+#include "scene/mask_bsdf.h"
 
 namespace haze {
 namespace {
@@ -280,6 +281,51 @@ TEST(RoughDiffuseBSDF, SamplingEnergyAndClosedForms) {
         EXPECT_NEAR(fab, fba, 1e-5 * (1 + fab)) << what;
       }
     }
+}
+
+}  // namespace
+}  // namespace haze
+
+namespace haze {
+namespace {
+
+TEST(MaskBSDF, ScattersWhereOpaqueAndPassesElsewhere) {
+  const Color opacity(0.6f, 0.3f, 0.9f);
+  auto inner = std::make_shared<RoughPlasticBSDF>(MicrofacetDistribution(Type::GGX, 0.3f, 0.3f),
+                                                  1.5f, Color(0.5f), Color(1.0f), false);
+  MaskBSDF mask(inner, opacity);
+  const float p = opacity.luminance();
+  Vec3 wo = bsdftest::dirFromCos(0.7, 0.4);
+  EXPECT_EQ(mask.lobes(), unsigned(kDiffuseLobe | kGlossyLobe | kDeltaLobe));
+  // eval is the opacity times the nested BSDF.
+  Vec3 wi = bsdftest::dirFromCos(0.5, 2.0);
+  bsdftest::expectColorNear(mask.eval(wo, wi, {}), inner->eval(wo, wi, {}) * opacity, 1e-7);
+  Rng rng(951);
+  const int n = 200000;
+  int through = 0, bad = 0;
+  chi2::MeanEstimate throughWeight[3];
+  for (int i = 0; i < n; ++i) {
+    BSDFSample s;
+    if (!mask.sample(wo, rng.next2D(), rng.next1D(), TransportMode::Radiance, s)) continue;
+    if (s.delta) {
+      ++through;
+      if (!(s.wi == -wo) || !s.transmitted) ++bad;
+      for (int c = 0; c < 3; ++c) throughWeight[c].add(s.weight[c]);
+      continue;
+    }
+    bad += bsdftest::sampleMismatches(mask, wo, s);
+  }
+  EXPECT_EQ(bad, 0);
+  // Light passes with probability 1 - luminance(opacity), each channel weighted so
+  // that the pass-through's expectation is 1 - opacity.
+  double q = 1.0 - p;
+  EXPECT_NEAR(double(through) / n, q, 4 * std::sqrt(q * (1 - q) / n));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(throughWeight[c].mean() * q, 1.0 - opacity[c], 1e-5);
+  // Asked for the pass-through alone, every sample passes with weight 1 - opacity.
+  BSDFSample s;
+  ASSERT_TRUE(mask.sample(wo, {0.3f, 0.3f}, 0.2f, {TransportMode::Radiance, kDeltaLobe}, s));
+  EXPECT_TRUE(s.delta);
+  bsdftest::expectColorNear(s.weight, Color(1.0f) - opacity, 1e-6);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "geometry/accel.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace haze {
@@ -81,9 +82,12 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
     Vec3 n = normalize(hit.p - s.center);
     // Project onto the sphere to reduce drift of spawned rays.
     hit.p = s.center + n * s.radius;
+    // Mitsuba's sphere uv: u = phi / (2 pi), v = theta / pi about the z axis.
+    float phi = std::atan2(n.y, n.x);
+    if (phi < 0) phi += 2.0f * kPi;
+    hit.uv = {phi * (0.5f * kInvPi), std::acos(std::clamp(n.z, -1.0f, 1.0f)) * kInvPi};
     if (s.flipNormals) n = -n;
     hit.ng = hit.ns = n;
-    hit.uv = {rh.hit.u, rh.hit.v};
     return true;
   }
   const uint32_t* idx = &s.mesh.indices[3 * rh.hit.primID];

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace haze {
@@ -90,6 +91,33 @@ TriangleMesh makeDisk(int segments) {
     uint32_t a = 1 + uint32_t(i), b = 1 + uint32_t((i + 1) % segments);
     m.indices.insert(m.indices.end(), {0u, a, b});
   }
+  return m;
+}
+
+TriangleMesh makeCylinder(int segments, int rings) {
+  segments = std::max(segments, 3);
+  rings = std::max(rings, 1);
+  TriangleMesh m;
+  const uint32_t columns = uint32_t(segments) + 1;  // the last column repeats the first
+  for (int j = 0; j <= rings; ++j) {
+    float v = float(j) / float(rings);
+    for (int i = 0; i <= segments; ++i) {
+      float u = float(i) / float(segments);
+      // The seam column takes the first one's position exactly (cos and sin of 2 pi
+      // are not exactly 1 and 0 in float).
+      float phi = 2.0f * kPi * float(i % segments) / float(segments);
+      Vec3 n(std::cos(phi), std::sin(phi), 0);
+      m.positions.push_back({n.x, n.y, v});
+      m.normals.push_back(n);
+      m.uvs.push_back({u, v});
+    }
+  }
+  // Counter-clockwise seen from outside: (a, b, c) with b one step in phi, c one up.
+  for (uint32_t j = 0; j < uint32_t(rings); ++j)
+    for (uint32_t i = 0; i < uint32_t(segments); ++i) {
+      uint32_t a = j * columns + i, b = a + 1, c = b + columns, d = a + columns;
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+    }
   return m;
 }
 

@@ -27,5 +27,9 @@ struct TriangleMesh {
 TriangleMesh makeRectangle();               // [-1,1]^2 at z = 0, normal +z
 TriangleMesh makeCube();                    // [-1,1]^3, normals outward
 TriangleMesh makeDisk(int segments = 128);  // unit disk at z = 0, normal +z
+// Open unit tube (radius 1 around the z axis, z in [0, 1], no end caps), normals
+// outward; u = phi / (2 pi), v = z. The seam's vertices are duplicated so that u runs
+// from 0 to 1; segments >= 3 around, rings >= 1 along the axis.
+TriangleMesh makeCylinder(int segments = 128, int rings = 1);
 
 }  // namespace haze

@@ -68,8 +68,12 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
           for (int s = 0; s < count; ++s) {
             Rng rng(mixSeed(opt.seed, pix, first + uint64_t(s)));
             Vec2 off = scene.film.filter.sampleOffset(rng);
-            Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
-            Color L = integrator.Li(scene, ray, rng);
+            // The lens sample (thin lens, irradiance meter) after the filter's, so that
+            // pinhole images stay as they were.
+            CameraRay cr = cam.generateRay(
+                cam.sample({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y}, rng));
+            Color L = integrator.Li(scene, cr.ray, rng);
+            if (cr.weight != 1.0f) L *= cr.weight;
             if (!L.isFinite()) {
               nonFinite.fetch_add(1, std::memory_order_relaxed);
               continue;
@@ -168,6 +172,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   img.width = w;
   img.height = h;
   img.pixels.resize(size_t(w) * size_t(h));
+  if (scene.film.ldr) img.toneMap = scene.film.toneMap;
   double inv = stats.spp > 0 ? 1.0 / double(stats.spp) : 0.0;
   for (size_t i = 0; i < img.pixels.size(); ++i)
     img.pixels[i] =

@@ -72,7 +72,56 @@ float srgbEncode(float v) {
   v = std::clamp(v, 0.0f, 1.0f);
   return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
+
+// Mitsuba's gamma curve: -1 is sRGB; otherwise v^(1/gamma).
+float gammaEncode(float v, float gamma) {
+  if (gamma == -1.0f) return srgbEncode(v);
+  if (!(v > 0)) return 0.0f;  // also NaN
+  return std::min(1.0f, std::pow(std::min(v, 1.0f), 1.0f / gamma));
+}
+
+float luminance(const Color& c) { return 0.212671f * c.r + 0.715160f * c.g + 0.072169f * c.b; }
+
+// Reinhard et al. 2002 with Mitsuba's constants: the log-average luminance (offset by
+// 1e-3) maps to `key`, the brightest pixel to white unless `burn` lets it burn out.
+void reinhard(std::vector<Color>& px, float key, float burn) {
+  double logSum = 0, maxLum = 0;
+  for (const Color& c : px) {
+    double y = std::max(0.0f, luminance(c));
+    if (!std::isfinite(y)) continue;
+    maxLum = std::max(maxLum, y);
+    logSum += std::log(1e-3 + y);
+  }
+  if (px.empty() || maxLum == 0) return;  // black: nothing to map
+  double logAvg = std::exp(logSum / double(px.size()));
+  double b = std::clamp(1.0 - double(burn), 1e-8, 1.0);
+  double scale = double(key) / logAvg, white = maxLum * scale;
+  double invWhite2 = 1.0 / (white * white * b * b * b * b);
+  for (Color& c : px) {
+    double y = luminance(c);
+    if (!(y > 0)) {
+      c = Color(0.0f);
+      continue;
+    }
+    double lp = y * scale;
+    double mapped = lp * (1.0 + lp * invWhite2) / (1.0 + lp);
+    c = c * float(mapped / y);  // the chromaticity stays (Mitsuba maps Y of xyY)
+  }
+}
 }  // namespace
+
+std::vector<Color> toneMapped(const Image& img) {
+  const ToneMap& tm = img.toneMap;
+  std::vector<Color> px = img.pixels;
+  float multiplier = 1.0f;
+  if (tm.method == ToneMap::Method::Reinhard)
+    reinhard(px, tm.key, tm.burn);
+  else
+    multiplier = std::exp2(tm.exposure);
+  for (Color& c : px)
+    for (int i = 0; i < 3; ++i) c[i] = gammaEncode(c[i] * multiplier, tm.gamma);
+  return px;
+}
 
 void checkOutputPath(const std::string& path) {
   std::string ext = lowerExtension(path);
@@ -111,9 +160,10 @@ void writeImage(const std::string& path, const Image& img) {
   bool ok;
   if (ldr) {
     std::vector<unsigned char> data(img.pixels.size() * 3);
-    for (size_t i = 0; i < img.pixels.size(); ++i)
+    std::vector<Color> mapped = toneMapped(img);
+    for (size_t i = 0; i < mapped.size(); ++i)
       for (int c = 0; c < 3; ++c)
-        data[3 * i + size_t(c)] = (unsigned char)std::lround(srgbEncode(img.pixels[i][c]) * 255.0f);
+        data[3 * i + size_t(c)] = (unsigned char)std::lround(mapped[i][c] * 255.0f);
     ok = out->write_image(OIIO::TypeDesc::UINT8, data.data());
   } else {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());

@@ -8,6 +8,7 @@
 
 #include "io/plugins.h"
 #include "scene/ior.h"
+#include "scene/mask_bsdf.h"
 #include "scene/rough_bsdfs.h"
 
 namespace haze::loader {
@@ -99,8 +100,15 @@ ConductorIndex conductorIndex(const PluginSpec& s) {
   return c;
 }
 
-// distribution, alpha (and alphaU / alphaV where the plugin is anisotropic).
-MicrofacetDistribution microfacet(const PluginSpec& s, bool anisotropic) {
+bool hasTexture(const PluginSpec& s, const std::string& name) {
+  for (const Child& c : s.children)
+    if (c.element == "texture" && c.name == name) return true;
+  return false;
+}
+
+// distribution, alpha, alphaU, alphaV, each roughness a value or (where textures are
+// allowed) a texture; an isotropic plugin refuses alphaU != alphaV.
+MicrofacetParam microfacet(PluginSpec& s, bool anisotropic, bool textures) {
   const Properties& p = s.params.props;
   std::string name = p.getString("distribution", "beckmann");
   std::string lower = lowercase(name);
@@ -117,43 +125,61 @@ MicrofacetDistribution microfacet(const PluginSpec& s, bool anisotropic) {
     p.fail("distribution", fmt::format("is \"{}\": unknown{}; known: beckmann, ggx", name,
                                        suggestion(name, {"beckmann", "ggx"})));
   }
-  float alpha = p.getFloatInRange("alpha", 0.1f, 0.0f, 100.0f);
-  float au = p.getFloatInRange("alphaU", alpha, 0.0f, 100.0f);
-  float av = p.getFloatInRange("alphaV", alpha, 0.0f, 100.0f);
-  if (!anisotropic && au != av)
-    p.fail("alphaV", fmt::format("is {} and alphaU {}: <bsdf type=\"{}\"> is isotropic (as in "
-                                 "Mitsuba)",
-                                 av, au, s.type));
   p.getBool("sampleVisible", true);
-  return MicrofacetDistribution(type, au, av);
+  for (const char* n : {"alpha", "alphaU", "alphaV"})
+    if (!textures && hasTexture(s, n))
+      throwInput(s.loc,
+                 "<bsdf type=\"{}\">: '{}' cannot be a texture in haze (the coating's "
+                 "transmittance is tabulated for one roughness); give a value",
+                 s.type, n);
+  SpectrumParam alpha = textureParam(s, "alpha", Color(0.1f), 0.0f, 100.0f);
+  auto one = [&](const char* n) {
+    return hasTexture(s, n) || p.has(n) ? textureParam(s, n, Color(0.1f), 0.0f, 100.0f) : alpha;
+  };
+  SpectrumParam au = one("alphaU"), av = one("alphaV");
+  if (!anisotropic && !(au.average() == av.average()))
+    p.fail(p.has("alphaV") ? "alphaV" : "alphaU",
+           fmt::format("differs from alphaU: <bsdf type=\"{}\"> is isotropic (as in Mitsuba)",
+                       s.type));
+  return MicrofacetParam(type, au, av);
 }
 
-Color reflectance(const Properties& p) {
-  // Mitsuba's diffuse reads diffuseReflectance when given, else reflectance.
-  const char* name = p.has("diffuseReflectance") ? "diffuseReflectance" : "reflectance";
-  return getColorInRange(p, name, Color(0.5f), 0, 1);
+MicrofacetDistribution untexturedMicrofacet(PluginSpec& s, bool anisotropic) {
+  return microfacet(s, anisotropic, false).at({0, 0});
+}
+
+SpectrumParam reflectance(PluginSpec& s) {
+  // Mitsuba's diffuse reads diffuseReflectance when given, else reflectance (as a value
+  // or a texture).
+  bool diffuseName = s.params.props.has("diffuseReflectance");
+  for (const Child& c : s.children)
+    if (c.element == "texture" && c.name == "diffuseReflectance") diffuseName = true;
+  return textureParam(s, diffuseName ? "diffuseReflectance" : "reflectance", Color(0.5f), 0, 1);
+}
+
+// A specular factor: >= 0, a value or a texture.
+SpectrumParam factor(PluginSpec& s, const char* name) {
+  return textureParam(s, name, Color(1.0f), 0, kInfinity);
 }
 
 std::shared_ptr<BSDF> diffuse(PluginSpec& s) {
-  return std::make_shared<DiffuseBSDF>(reflectance(s.params.props));
+  return std::make_shared<DiffuseBSDF>(reflectance(s));
 }
 
 std::shared_ptr<BSDF> roughDiffuse(PluginSpec& s) {
   const Properties& p = s.params.props;
-  Color r = reflectance(p);
+  SpectrumParam r = reflectance(s);
   float alpha = p.getFloatInRange("alpha", 0.2f, 0.0f, 100.0f);
   return std::make_shared<RoughDiffuseBSDF>(r, alpha, p.getBool("useFastApprox", false));
 }
 
 struct DielectricParams {
   float eta;
-  Color r, t;
+  SpectrumParam r, t;
 };
 DielectricParams dielectricParams(PluginSpec& s) {
-  const Properties& p = s.params.props;
   float eta = getIOR(s.params, "intIOR", "bk7") / getIOR(s.params, "extIOR", "air");
-  return {eta, p.getNonNegativeColor("specularReflectance", Color(1.0f)),
-          p.getNonNegativeColor("specularTransmittance", Color(1.0f))};
+  return {eta, factor(s, "specularReflectance"), factor(s, "specularTransmittance")};
 }
 
 std::shared_ptr<BSDF> dielectric(PluginSpec& s) {
@@ -167,34 +193,32 @@ std::shared_ptr<BSDF> thinDielectric(PluginSpec& s) {
 }
 
 std::shared_ptr<BSDF> roughDielectric(PluginSpec& s) {
-  MicrofacetDistribution dist = microfacet(s, true);
+  MicrofacetParam dist = microfacet(s, true, true);
   DielectricParams d = dielectricParams(s);
   return std::make_shared<RoughDielectricBSDF>(dist, d.eta, d.r, d.t);
 }
 
 std::shared_ptr<BSDF> conductor(PluginSpec& s) {
   ConductorIndex c = conductorIndex(s);
-  Color r = s.params.props.getNonNegativeColor("specularReflectance", Color(1.0f));
-  return std::make_shared<ConductorBSDF>(c.eta, c.k, r, c.mirror);
+  return std::make_shared<ConductorBSDF>(c.eta, c.k, factor(s, "specularReflectance"), c.mirror);
 }
 
 std::shared_ptr<BSDF> roughConductor(PluginSpec& s) {
-  MicrofacetDistribution dist = microfacet(s, true);
+  MicrofacetParam dist = microfacet(s, true, true);
   ConductorIndex c = conductorIndex(s);
-  Color r = s.params.props.getNonNegativeColor("specularReflectance", Color(1.0f));
-  return std::make_shared<RoughConductorBSDF>(dist, c.eta, c.k, r, c.mirror);
+  return std::make_shared<RoughConductorBSDF>(dist, c.eta, c.k, factor(s, "specularReflectance"),
+                                              c.mirror);
 }
 
 struct PlasticParams {
   float eta;
-  Color d, r;
+  SpectrumParam d, r;
   bool nonlinear;
 };
 PlasticParams plasticParams(PluginSpec& s) {
-  const Properties& p = s.params.props;
   float eta = getIOR(s.params, "intIOR", "polypropylene") / getIOR(s.params, "extIOR", "air");
-  return {eta, getColorInRange(p, "diffuseReflectance", Color(0.5f), 0, 1),
-          p.getNonNegativeColor("specularReflectance", Color(1.0f)), p.getBool("nonlinear", false)};
+  return {eta, textureParam(s, "diffuseReflectance", Color(0.5f), 0, 1),
+          factor(s, "specularReflectance"), s.params.props.getBool("nonlinear", false)};
 }
 
 std::shared_ptr<BSDF> plastic(PluginSpec& s) {
@@ -203,7 +227,7 @@ std::shared_ptr<BSDF> plastic(PluginSpec& s) {
 }
 
 std::shared_ptr<BSDF> roughPlastic(PluginSpec& s) {
-  MicrofacetDistribution dist = microfacet(s, false);
+  MicrofacetDistribution dist = untexturedMicrofacet(s, false);
   PlasticParams q = plasticParams(s);
   return std::make_shared<RoughPlasticBSDF>(dist, q.eta, q.d, q.r, q.nonlinear);
 }
@@ -216,6 +240,17 @@ std::shared_ptr<BSDF> twoSided(PluginSpec& s) {
   if (inner[0]->obj->nullBsdf)
     throwInput(inner[0]->loc, "<bsdf type=\"twosided\"> cannot wrap a null bsdf");
   return std::make_shared<TwoSidedBSDF>(inner[0]->obj->bsdf);
+}
+
+std::shared_ptr<BSDF> mask(PluginSpec& s) {
+  std::vector<Child*> inner = takeChildren(s, "bsdf");
+  if (inner.size() != 1)
+    throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
+               "<bsdf type=\"mask\"> masks exactly one bsdf (found {})", inner.size());
+  if (inner[0]->obj->nullBsdf)
+    throwInput(inner[0]->loc, "<bsdf type=\"mask\"> cannot mask a null bsdf");
+  return std::make_shared<MaskBSDF>(inner[0]->obj->bsdf,
+                                    textureParam(s, "opacity", Color(0.5f), 0, 1));
 }
 
 // null: an index-matched boundary, no BSDF at all.
@@ -235,6 +270,7 @@ const std::vector<BsdfRegistration>& bsdfRegistry() {
       {"plastic", plastic},
       {"roughplastic", roughPlastic},
       {"twosided", twoSided},
+      {"mask", mask},
       {"null", nullBsdf},
   };
   return r;

@@ -34,6 +34,26 @@ float similarityScale(const Transform& t) {
   return float(std::sqrt(s2));
 }
 
+// Mitsuba's cylinder frame: the unit tube (radius 1, z in [0, 1]) onto the tube of
+// `radius` from p0 to p1. Its x axis (where u = 0) is the one Mitsuba's Frame picks for
+// the axis direction, so that texture coordinates agree with Mitsuba's.
+Transform cylinderToObject(const Vec3& p0, const Vec3& p1, float radius) {
+  Vec3 d = p1 - p0;
+  float len = length(d);
+  Vec3 z = d / len, y;
+  if (std::abs(z.x) > std::abs(z.y))
+    y = Vec3(z.z, 0, -z.x) / std::sqrt(z.x * z.x + z.z * z.z);
+  else
+    y = Vec3(0, z.z, -z.y) / std::sqrt(z.y * z.y + z.z * z.z);
+  Vec3 x = cross(y, z);
+  Matrix4 r = Matrix4::identity();
+  const Vec3 axes[3] = {x, y, z};
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row) r.m[row][col] = axes[col][row];
+  return Transform::translate(p0) * Transform(r, r.transpose()) *
+         Transform::scale({radius, radius, len});
+}
+
 TriangleMesh loadMeshFile(const PluginSpec& s) {
   const Properties& p = s.params.props;
   std::string name = p.getString("filename");
@@ -103,6 +123,19 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
       mesh = makeRectangle();
     } else if (s.type == "cube") {
       mesh = makeCube();
+    } else if (s.type == "cylinder") {
+      Vec3 p0 = p.getPoint("p0", Vec3(0.0f));
+      Vec3 p1 = p.getPoint("p1", Vec3(0.0f, 0.0f, 1.0f));
+      float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
+      if (!(length(p1 - p0) > 0)) {
+        bool named1 = p.has("p1");
+        p.fail(named1 ? "p1" : "p0",
+               fmt::format("is ({}, {}, {}), the same point as '{}': the axis needs two "
+                           "different points",
+                           p1.x, p1.y, p1.z, named1 ? "p0" : "p1"));
+      }
+      mesh = makeCylinder();
+      mesh.applyTransform(cylinderToObject(p0, p1, radius));
     } else {
       mesh = makeDisk();
     }
@@ -144,6 +177,7 @@ void Builder::buildShape(PluginSpec& s, Object& o) {
   } else {
     shape.bsdf = defaultBsdf(0.5f);
   }
+  if (Child* c = takeOne(s, "sensor")) o.shapeSensor = sensorOnShape(*c, shape, s.loc);
   o.shape = std::move(shape);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/log.h"
+#include "io/plugin_envmap.h"
 #include "io/vdb_io.h"
 #include "io/vol_io.h"
 #include "scene/ior.h"
@@ -27,21 +28,20 @@ struct TypeTable {
 const std::vector<TypeTable>& typeTables() {
   static const std::vector<TypeTable> tables = {
       {"shape",
-       {"obj", "ply", "serialized", "rectangle", "cube", "disk", "sphere"},
-       {"shapegroup", "instance", "hair", "heightfield", "cylinder"}},
+       {"obj", "ply", "serialized", "rectangle", "cube", "disk", "sphere", "cylinder"},
+       {"shapegroup", "instance", "hair", "heightfield"}},
       {"medium", {"homogeneous", "heterogeneous"}, {}},
       {"volume", {"constvolume", "gridvolume", "vdbvolume"}, {"hgridvolume", "volcache"}},
       {"phase",
        {"isotropic", "hg"},
        {"rayleigh", "kkay", "microflake", "mixturephase", "sssmicroflake"}},
       {"emitter",
-       {"point", "spot", "directional", "constant", "area"},
-       {"envmap", "sunsky", "sky", "sun", "collimated"}},
+       {"point", "spot", "directional", "constant", "envmap", "area"},
+       {"sunsky", "sky", "sun", "collimated"}},
       {"sensor",
-       {"perspective", "orthographic"},
-       {"thinlens", "telecentric", "spherical", "irradiancemeter", "radiancemeter", "fluencemeter",
-        "perspective_rdist"}},
-      {"film", {"hdrfilm", "ldrfilm"}, {"tiledhdrfilm", "mfilm"}},
+       {"perspective", "orthographic", "thinlens", "spherical", "radiancemeter", "irradiancemeter"},
+       {"telecentric", "fluencemeter", "perspective_rdist"}},
+      {"film", {"hdrfilm", "ldrfilm", "mfilm"}, {"tiledhdrfilm"}},
       // mitchell, catmullrom and lanczos are accepted with a warning (gaussian instead).
       {"rfilter", {"box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos"}, {}},
       // Every Mitsuba sampler is accepted; all but independent with a warning.
@@ -84,6 +84,7 @@ std::optional<std::vector<std::string>> supportedTypes(const std::string& elemen
     return v;
   };
   if (element == "bsdf") return names(bsdfRegistry());
+  if (element == "texture") return names(textureRegistry());
   if (const TypeTable* t = tableFor(element)) return t->supported;
   return std::nullopt;
 }
@@ -143,6 +144,8 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
     buildPhase(s, *o);
   else if (e == "volume")
     buildVolume(s, *o);
+  else if (e == "texture")
+    buildTexture(s, *o);
   else if (e == "shape")
     buildShape(s, *o);
   else if (e == "emitter")
@@ -344,6 +347,8 @@ void Builder::buildEmitter(PluginSpec& s, Object& o) {
     light = std::make_shared<DirectionalLight>(d, p.getNonNegativeColor("irradiance", Color(1.0f)));
   } else if (s.type == "constant") {
     light = std::make_shared<ConstantEnvironment>(p.getNonNegativeColor("radiance", Color(1.0f)));
+  } else if (s.type == "envmap") {
+    light = buildEnvironmentMap(p);
   } else {  // area
     if (!p.has("radiance")) p.fail("radiance", "is required");
     o.areaEmitter = true;
@@ -368,6 +373,7 @@ void Builder::addToScene(const std::shared_ptr<Object>& o) {
     size_t index = scene_.shapes.size();
     scene_.shapes.push_back(std::move(*o->shape));
     o->shape.reset();
+    if (o->shapeSensor) addToScene(o->shapeSensor);  // its irradiance meter
     if (o->shapeEmitter) {
       // Light sampling divides by the area: an emitter of zero area would give NaNs.
       scene_.shapes[index].finalize();  // computes the area (Scene::finalize does it again)
@@ -381,7 +387,7 @@ void Builder::addToScene(const std::shared_ptr<Object>& o) {
     }
   } else if (e == "emitter") {
     if (o->areaEmitter) throwInput(o->loc, "area emitters must be nested in a shape");
-    if (o->type == "constant") {
+    if (o->type == "constant" || o->type == "envmap") {
       if (scene_.environment)
         throwInput(o->loc, "only one environment emitter is allowed (the first is at {})",
                    environmentLoc_.str());
@@ -393,6 +399,8 @@ void Builder::addToScene(const std::shared_ptr<Object>& o) {
     if (scene_.camera)
       throwInput(o->loc, "more than one <sensor> (the first is at {}); haze renders one",
                  sensorLoc_.str());
+    if (o->camera->kind() == Camera::Kind::IrradianceMeter && !o->camera->meterShape())
+      throwInput(o->loc, "an irradiancemeter must be nested in the <shape> it measures");
     sensorLoc_ = o->loc;
     scene_.camera = o->camera;
     scene_.film = o->film;

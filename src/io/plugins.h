@@ -10,6 +10,7 @@
 
 #include "io/xml_parse.h"
 #include "scene/scene.h"
+#include "scene/texture.h"
 
 namespace haze::loader {
 
@@ -21,17 +22,19 @@ struct Object {
   bool nullBsdf = false;
   std::shared_ptr<Medium> medium;
   std::shared_ptr<const PhaseFunction> phase;
-  std::shared_ptr<const Volume> volume;  // volume
-  std::shared_ptr<Light> light;          // emitter, except area emitters
-  bool areaEmitter = false;              // emitter type="area": waits for its shape
-  Color radiance;                        // area emitter
-  std::optional<Shape> shape;            // shape, until added to the scene
-  std::shared_ptr<Object> shapeEmitter;  // shape: its area emitter, if any
-  std::optional<Camera> camera;          // sensor
-  Film film;                             // sensor, film
-  FilmFilter filter;                     // rfilter
-  int sampleCount = 4;                   // sensor, sampler
-  Properties integrator;                 // integrator
+  std::shared_ptr<const Volume> volume;    // volume
+  std::shared_ptr<const Texture> texture;  // texture
+  std::shared_ptr<Light> light;            // emitter, except area emitters
+  bool areaEmitter = false;                // emitter type="area": waits for its shape
+  Color radiance;                          // area emitter
+  std::optional<Shape> shape;              // shape, until added to the scene
+  std::shared_ptr<Object> shapeEmitter;    // shape: its area emitter, if any
+  std::shared_ptr<Object> shapeSensor;     // shape: its irradiance meter, if any
+  std::optional<Camera> camera;            // sensor
+  Film film;                               // sensor, film
+  FilmFilter filter;                       // rfilter
+  int sampleCount = 4;                     // sensor, sampler
+  Properties integrator;                   // integrator
 };
 
 // A nested plugin element or a <ref>, as its parent sees it.
@@ -71,6 +74,11 @@ float getIOR(const xml::Params& p, const std::string& name, const std::string& d
 Color getColorInRange(const Properties& p, const std::string& name, const Color& def, float lo,
                       float hi);
 
+// The sensor nested in a shape (an irradiancemeter), completed with a copy of the shape
+// it measures (plugin_sensors.cpp).
+std::shared_ptr<Object> sensorOnShape(const Child& sensor, const Shape& shape,
+                                      const SourceLoc& shapeLoc);
+
 // The plugin types of a kind and their builders: one table per kind, in the file that
 // builds that kind. The table is the list of the types haze supports (checkPluginType
 // and the PluginTable test read it); adding a plugin is its builder and one line here.
@@ -80,6 +88,17 @@ struct BsdfRegistration {
   BsdfBuildFn build;
 };
 const std::vector<BsdfRegistration>& bsdfRegistry();  // plugin_bsdfs.cpp
+using TextureBuildFn = std::shared_ptr<const Texture> (*)(PluginSpec&);
+struct TextureRegistration {
+  const char* type;
+  TextureBuildFn build;
+};
+const std::vector<TextureRegistration>& textureRegistry();  // plugin_textures.cpp
+
+// A parameter that a nested or referenced <texture name="..."> may give instead of a
+// value; a texture's values are checked against [lo, hi] as a value's channels are.
+SpectrumParam textureParam(PluginSpec& s, const std::string& name, const Color& def, float lo,
+                           float hi);
 
 template <class Registration>
 const Registration* findRegistration(const std::vector<Registration>& table,
@@ -106,6 +125,7 @@ class Builder {
   void buildMedium(PluginSpec& s, Object& o);
   void buildHeterogeneous(PluginSpec& s, Object& o);
   void buildVolume(PluginSpec& s, Object& o);
+  void buildTexture(PluginSpec& s, Object& o);
   void buildPhase(PluginSpec& s, Object& o);
   void buildShape(PluginSpec& s, Object& o);
   void buildEmitter(PluginSpec& s, Object& o);

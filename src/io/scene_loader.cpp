@@ -255,8 +255,6 @@ Child Loader::ref(const Node& n) {
 
 std::shared_ptr<Object> Loader::plugin(const Node& n) {
   std::string e = elementName(n);
-  if (e == "texture")
-    throwInput(n.loc(), "textures are not supported yet; use rgb/spectrum values");
   attrs_.check(n, {"type", "id", "name"});
   PluginSpec spec;
   spec.element = e;

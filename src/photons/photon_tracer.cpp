@@ -119,8 +119,8 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       Frame frame(hit.ns);
       BSDFSample bs;
       float uLobe = rng.next1D();
-      if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, TransportMode::Importance, bs))
-        break;
+      const BSDFContext ctx(TransportMode::Importance, kAllLobes, hit.uv);
+      if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, ctx, bs)) break;
       Vec3 wi = frame.toWorld(bs.wi);
       bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
       if (reflect == bs.transmitted) break;  // shading normal disagrees with geometry

@@ -15,7 +15,7 @@ std::string colorStr(const Color& c) { return fmt::format("({}, {}, {})", c.r, c
 // --- diffuse (Lambert) ---
 Color DiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return Color(0.0f);
-  return r_ * (kInvPi * wi.z);
+  return r_.at(ctx.uv) * (kInvPi * wi.z);
 }
 float DiffuseBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
   return wo.z > 0 && ctx.wants(kDiffuseLobe) ? cosineHemispherePdf(wi.z) : 0.0f;
@@ -26,13 +26,13 @@ bool DiffuseBSDF::sample(const Vec3& wo, Vec2 u, float, const BSDFContext& ctx,
   out.wi = sampleCosineHemisphere(u);
   out.pdf = cosineHemispherePdf(out.wi.z);
   if (out.pdf <= 0) return false;
-  out.weight = r_;
+  out.weight = r_.at(ctx.uv);
   out.delta = false;
   out.transmitted = false;
   out.lobe = kDiffuseLobe;
   return true;
 }
-std::string DiffuseBSDF::describe() const { return "diffuse reflectance=" + colorStr(r_); }
+std::string DiffuseBSDF::describe() const { return "diffuse reflectance=" + r_.describe(); }
 
 // --- smooth dielectric ---
 bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext& ctx,
@@ -45,7 +45,7 @@ bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext
   out.pdf = 1;
   if (uLobe < F) {
     out.wi = {-wo.x, -wo.y, wo.z};
-    out.weight = specR_;
+    out.weight = specR_.at(ctx.uv);
     out.transmitted = false;
     return true;
   }
@@ -57,7 +57,7 @@ bool DielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext
   // Radiance is compressed into the smaller solid angle: L_t = L_i (n_t / n_i)^2, so a
   // radiance path gathering through the interface is scaled by (n_i / n_t)^2 when read
   // from wo's side (Veach 1997, section 5.2). Importance (photon power) is not.
-  out.weight = specT_;
+  out.weight = specT_.at(ctx.uv);
   if (ctx.mode == TransportMode::Radiance) out.weight *= inv * inv;
   return true;
 }
@@ -75,11 +75,11 @@ bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFCon
   out.pdf = 1;
   if (uLobe < R) {
     out.wi = {-wo.x, -wo.y, wo.z};
-    out.weight = specR_;
+    out.weight = specR_.at(ctx.uv);
     out.transmitted = false;
   } else {
     out.wi = -wo;
-    out.weight = specT_;
+    out.weight = specT_.at(ctx.uv);
     out.transmitted = true;
   }
   return true;
@@ -97,23 +97,30 @@ bool ConductorBSDF::sample(const Vec3& wo, Vec2, float, const BSDFContext& ctx,
   out.lobe = kDeltaLobe;
   out.pdf = 1;
   out.transmitted = false;
-  out.weight = mirror_ ? specR_ : specR_ * fresnelConductor(wo.z, eta_, k_);
+  const Color r = specR_.at(ctx.uv);
+  out.weight = mirror_ ? r : r * fresnelConductor(wo.z, eta_, k_);
   return true;
 }
 std::string ConductorBSDF::describe() const {
-  if (mirror_) return "conductor (mirror) specularReflectance=" + colorStr(specR_);
+  if (mirror_) return "conductor (mirror) specularReflectance=" + specR_.describe();
   return "conductor eta=" + colorStr(eta_) + " k=" + colorStr(k_);
 }
 
 // --- smooth plastic ---
-PlasticBSDF::PlasticBSDF(float eta, const Color& diffuse, const Color& specular, bool nonlinear)
+PlasticBSDF::PlasticBSDF(float eta, const SpectrumParam& diffuse, const SpectrumParam& specular,
+                         bool nonlinear)
     : eta_(eta), diffuse_(diffuse), specular_(specular), nonlinear_(nonlinear) {
   fdrInt_ = fresnelDiffuseReflectance(1.0f / eta_);
-  float sLum = specular_.luminance(), dLum = diffuse_.luminance();
+  // Textures weigh the lobes by their averages, as Mitsuba's.
+  float sLum = specular_.average().luminance(), dLum = diffuse_.average().luminance();
   specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
+}
+
+Color PlasticBSDF::diffuseScaled(Vec2 uv) const {
+  Color d = diffuse_.at(uv), out;
   for (int c = 0; c < 3; ++c)
-    diffuseScaled_[c] =
-        nonlinear_ ? diffuse_[c] / (1.0f - diffuse_[c] * fdrInt_) : diffuse_[c] / (1.0f - fdrInt_);
+    out[c] = nonlinear_ ? d[c] / (1.0f - d[c] * fdrInt_) : d[c] / (1.0f - fdrInt_);
+  return out;
 }
 
 float PlasticBSDF::specularProbability(float Fi) const {
@@ -124,7 +131,7 @@ float PlasticBSDF::specularProbability(float Fi) const {
 Color PlasticBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return Color(0.0f);
   float Fo = fresnelDielectric(wo.z, eta_), Fi = fresnelDielectric(wi.z, eta_);
-  return diffuseScaled_ * (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
+  return diffuseScaled(ctx.uv) * (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
 }
 
 float PlasticBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
@@ -146,7 +153,7 @@ bool PlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext&
     out.delta = true;
     out.lobe = kDeltaLobe;
     out.pdf = 1;
-    out.weight = specular_ * (Fo / pSpec);
+    out.weight = specular_.at(ctx.uv) * (Fo / pSpec);
     return true;
   }
   out.wi = sampleCosineHemisphere(u);
@@ -159,7 +166,7 @@ bool PlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext&
 }
 std::string PlasticBSDF::describe() const {
   return fmt::format("plastic eta={} diffuseReflectance={} specularReflectance={}", eta_,
-                     colorStr(diffuse_), colorStr(specular_));
+                     diffuse_.describe(), specular_.describe());
 }
 
 // --- two-sided wrapper ---

@@ -7,6 +7,7 @@
 
 #include "core/color.h"
 #include "core/vec.h"
+#include "scene/texture.h"
 
 namespace haze {
 
@@ -74,7 +75,7 @@ class SpecularBSDF : public BSDF {
 
 class DiffuseBSDF final : public BSDF {
  public:
-  explicit DiffuseBSDF(const Color& reflectance) : r_(reflectance) {}
+  explicit DiffuseBSDF(const SpectrumParam& reflectance) : r_(reflectance) {}
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
   bool sample(const Vec3& wo, Vec2 u, float, const BSDFContext& ctx,
@@ -83,13 +84,13 @@ class DiffuseBSDF final : public BSDF {
   std::string describe() const override;
 
  private:
-  Color r_;
+  SpectrumParam r_;
 };
 
 // Smooth dielectric interface; eta = intIOR / extIOR.
 class DielectricBSDF final : public SpecularBSDF {
  public:
-  DielectricBSDF(float eta, const Color& specR, const Color& specT)
+  DielectricBSDF(float eta, const SpectrumParam& specR, const SpectrumParam& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
@@ -98,13 +99,13 @@ class DielectricBSDF final : public SpecularBSDF {
 
  private:
   float eta_;
-  Color specR_, specT_;
+  SpectrumParam specR_, specT_;
 };
 
 // A thin dielectric sheet: interreflections inside it summed, no change of direction.
 class ThinDielectricBSDF final : public SpecularBSDF {
  public:
-  ThinDielectricBSDF(float eta, const Color& specR, const Color& specT)
+  ThinDielectricBSDF(float eta, const SpectrumParam& specR, const SpectrumParam& specT)
       : eta_(eta), specR_(specR), specT_(specT) {}
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
@@ -112,21 +113,22 @@ class ThinDielectricBSDF final : public SpecularBSDF {
 
  private:
   float eta_;
-  Color specR_, specT_;
+  SpectrumParam specR_, specT_;
 };
 
 // Smooth conductor; eta and k relative to the exterior (k = 0 and eta = 0 mean a
 // perfect mirror, Mitsuba's material "none").
 class ConductorBSDF final : public SpecularBSDF {
  public:
-  ConductorBSDF(const Color& eta, const Color& k, const Color& specR, bool perfectMirror)
+  ConductorBSDF(const Color& eta, const Color& k, const SpectrumParam& specR, bool perfectMirror)
       : eta_(eta), k_(k), specR_(specR), mirror_(perfectMirror) {}
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   std::string describe() const override;
 
  private:
-  Color eta_, k_, specR_;
+  Color eta_, k_;
+  SpectrumParam specR_;
   bool mirror_;
 };
 
@@ -134,7 +136,8 @@ class ConductorBSDF final : public SpecularBSDF {
 // scattering accounted for as in Weidlich & Wilkie 2007 / Mitsuba's smooth plastic.
 class PlasticBSDF final : public BSDF {
  public:
-  PlasticBSDF(float eta, const Color& diffuse, const Color& specular, bool nonlinear);
+  PlasticBSDF(float eta, const SpectrumParam& diffuse, const SpectrumParam& specular,
+              bool nonlinear);
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
@@ -144,8 +147,10 @@ class PlasticBSDF final : public BSDF {
 
  private:
   float specularProbability(float fresnelI) const;
+  // The base's albedo at uv divided by what the coating's internal reflections keep.
+  Color diffuseScaled(Vec2 uv) const;
   float eta_, fdrInt_, specWeight_;
-  Color diffuse_, specular_, diffuseScaled_;
+  SpectrumParam diffuse_, specular_;
   bool nonlinear_;
 };
 

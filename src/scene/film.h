@@ -19,10 +19,24 @@ struct FilmFilter {
   std::string describe() const;
 };
 
+// Mitsuba's ldrfilm tone mapping, applied when an 8-bit image is written: gamma (an
+// exposure of 2^exposure, then the gamma curve; gamma -1 is the sRGB curve) or reinhard
+// (Reinhard et al. 2002's photographic operator on the luminance, with key and burn,
+// then the gamma curve). The default is the sRGB curve alone, as for hdrfilm.
+struct ToneMap {
+  enum class Method { Gamma, Reinhard };
+  Method method = Method::Gamma;
+  float gamma = -1.0f;
+  float exposure = 0.0f;  // f-stops (gamma only)
+  float key = 0.18f;      // reinhard: in (0, 1]
+  float burn = 0.0f;      // reinhard: in [0, 1]
+};
+
 struct Film {
   int width = 768, height = 576;
   FilmFilter filter;
   bool ldr = false;  // ldrfilm: the PNG is the natural output
+  ToneMap toneMap;   // ldrfilm's; hdrfilm's PNGs are sRGB, clamped
 };
 
 }  // namespace haze

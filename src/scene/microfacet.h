@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/vec.h"
+#include "scene/texture.h"
 
 namespace haze {
 
@@ -48,6 +49,31 @@ class MicrofacetDistribution {
   Vec3 sampleGGXVisible(const Vec3& w, Vec2 u) const;
   Type type_;
   float ax_, ay_;
+};
+
+// A distribution whose roughnesses may be textures (Mitsuba lets alpha, alphaU and
+// alphaV be textures): the distribution at a surface point's uv.
+class MicrofacetParam {
+ public:
+  MicrofacetParam(const MicrofacetDistribution& d) : d_(d) {}  // NOLINT: implicit
+  MicrofacetParam(MicrofacetDistribution::Type type, const SpectrumParam& alphaU,
+                  const SpectrumParam& alphaV)
+      : d_(type, alphaU.average().average(), alphaV.average().average()),
+        au_(alphaU),
+        av_(alphaV),
+        textured_(alphaU.textured() || alphaV.textured()) {}
+  MicrofacetDistribution at(Vec2 uv) const {
+    if (!textured_) return d_;
+    return {d_.type(), au_.at(uv).average(), av_.at(uv).average()};
+  }
+  std::string describe() const {
+    return textured_ ? d_.describe() + " (textured roughness; its average)" : d_.describe();
+  }
+
+ private:
+  MicrofacetDistribution d_;
+  SpectrumParam au_, av_;
+  bool textured_ = false;
 };
 
 // The tangent-plane part of the incident direction, scaled by the roughnesses:

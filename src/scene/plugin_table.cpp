@@ -1,5 +1,7 @@
 #include "scene/plugin_table.h"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <utility>
 
@@ -54,15 +56,17 @@ std::vector<ParamInfo> dielectricParams() {
 // The microfacet BSDFs' roughness; an isotropic one refuses alphaU != alphaV.
 std::vector<ParamInfo> microfacetParams(bool anisotropic) {
   auto alpha = [&](const char* name, const char* m3, const char* along) {
-    std::string meaning = std::string("roughness along the ") + along;
-    if (!anisotropic) meaning += "; alphaU and alphaV must agree (isotropic, as in Mitsuba)";
+    std::string meaning =
+        fmt::format("roughness along the {}{}", along,
+                    anisotropic ? "" : "; alphaU and alphaV must agree (isotropic, as in Mitsuba)");
     ParamInfo p = used(name, "float", "alpha", "");
     p.meaning = meaning;
     return renamed(p, m3);
   };
   return {used("distribution", "string", "beckmann",
                "beckmann or ggx (Mitsuba 0.6's phong and as are refused)"),
-          used("alpha", "float", "0.1", "RMS slope of the microfacets, >= 0"),
+          used("alpha", "float or texture", "0.1",
+               "RMS slope of the microfacets, in [0, 100] (roughplastic: a value only)"),
           alpha("alphaU", "alpha_u", "tangent"), alpha("alphaV", "alpha_v", "bitangent"),
           used("sampleVisible", "boolean", "true",
                "accepted; haze always samples the visible normals (the same expected image)")};
@@ -81,6 +85,15 @@ std::vector<ParamInfo> plasticParams() {
           used("diffuseReflectance", "spectrum", "0.5", "the substrate's albedo, in [0, 1]"),
           used("specularReflectance", "spectrum", "1", "factor on the specular reflection"),
           used("nonlinear", "boolean", "false", "internal scattering darkens the colour")};
+}
+// Mitsuba 0.6's uv mapping of 2D textures, and Mitsuba 3's.
+std::vector<ParamInfo> uvParams() {
+  return {used("uoffset", "float", "0", "added to u (after uscale)"),
+          used("voffset", "float", "0", "added to v (after vscale)"),
+          used("uscale", "float", "1", "factor on u"),
+          used("vscale", "float", "1", "factor on v"),
+          {"to_uv", "transform", "identity", "Mitsuba 3: the uv transform (its 2D affine part)",
+           ParamUse::Used, "", true}};
 }
 std::vector<ParamInfo> emitterCommon() {
   return {ignored("samplingWeight", "float",
@@ -107,6 +120,18 @@ std::vector<ParamInfo> sensorCommon() {
           ignored("shutterClose", "float", kMotion),
           ignored("focusDistance", "float", "a pinhole camera has no focus")};
 }
+std::vector<ParamInfo> shutter() {
+  return {ignored("shutterOpen", "float", kMotion), ignored("shutterClose", "float", kMotion)};
+}
+// A Mitsuba 3 parameter without a 0.6 counterpart that haze reads.
+ParamInfo m3used(const char* name, const char* kind, const char* def, const char* meaning) {
+  return {name, kind, def, meaning, U::Used, "", true};
+}
+std::vector<ParamInfo> fovParams() {
+  return {used("fov", "float", "", "field of view, degrees, in (0, 180)"),
+          used("fovAxis", "string", "x", "x, y, diagonal, smaller or larger"),
+          used("focalLength", "string", "50mm", "35 mm equivalent focal length (without fov)")};
+}
 std::vector<ParamInfo> filmParams(bool ldr) {
   const char* why = "haze writes the format that the output file's extension names";
   std::vector<ParamInfo> p = {
@@ -123,8 +148,14 @@ std::vector<ParamInfo> filmParams(bool ldr) {
       m3ignored("sample_border", "boolean", "haze does not render past the film's border"),
       m3ignored("compensate", "boolean", "haze accumulates in double precision")};
   if (ldr) {
-    for (const char* n : {"tonemapMethod", "gamma", "exposure", "key", "burn"})
-      p.push_back(ignored(n, "", "haze writes PNGs as sRGB, clamped; tone map the .exr instead"));
+    p.push_back(used("tonemapMethod", "string", "gamma",
+                     "gamma or reinhard: how haze writes the PNG (the .exr stays linear)"));
+    p.push_back(used("gamma", "float", "-1", "the PNG's gamma curve, > 0; -1 is sRGB"));
+    p.push_back(
+        used("exposure", "float", "0", "gamma: the PNG's exposure in f-stops (x 2^exposure)"));
+    p.push_back(
+        used("key", "float", "0.18", "reinhard: the log-average luminance's value, in (0, 1]"));
+    p.push_back(used("burn", "float", "0", "reinhard: how far highlights burn out, in [0, 1]"));
   } else {
     p.push_back(ignored("componentFormat", "string", why));
     p.push_back(ignored("attachLog", "boolean", "haze writes no log into the image"));
@@ -201,12 +232,15 @@ std::vector<PluginInfo> makeTable() {
                  "Oren and Nayar's qualitative model instead of the full one")}));
   add("bsdf", "twosided",
       join(bsdfCommon(), {child("bsdf", "bsdf", "the BSDF used on both sides")}));
+  add("bsdf", "mask",
+      join(bsdfCommon(), {used("opacity", "spectrum or texture", "0.5",
+                               "in [0, 1]: where 0 the surface lets light straight through"),
+                          child("bsdf", "bsdf", "the BSDF seen where the surface is opaque")}));
   add("bsdf", "null", bsdfCommon(), S::Supported, "an index-matched boundary (of a medium)");
-  unsupported(
-      "bsdf",
-      {"coating", "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf",
-       "blendbsdf", "mask", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
-      "issue 14");
+  unsupported("bsdf",
+              {"coating", "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf",
+               "blendbsdf", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
+              "issue 14");
 
   // --- shape ---
   add("shape", "obj",
@@ -235,7 +269,43 @@ std::vector<PluginInfo> makeTable() {
   add("shape", "sphere",
       join(shapeCommon(), {used("center", "point", "0, 0, 0", "centre"),
                            used("radius", "float", "1", "radius, > 0")}));
-  unsupported("shape", {"shapegroup", "instance", "hair", "heightfield", "cylinder"}, "issue 14");
+  add("shape", "cylinder",
+      join(shapeCommon(),
+           {used("p0", "point", "0, 0, 0", "start of the axis"),
+            used("p1", "point", "0, 0, 1", "end of the axis, != p0"),
+            used("radius", "float", "1", "radius, > 0; an open tube (no end caps)")}));
+  unsupported("shape", {"shapegroup", "instance", "hair", "heightfield"}, "issue 14");
+
+  // --- texture ---
+  add("texture", "bitmap",
+      join({used("filename", "string", "", "the image (any format OpenImageIO reads)"),
+            used("wrapMode", "string", "repeat",
+                 "repeat, mirror, clamp, zero (black) or one (white), for u and v"),
+            used("wrapModeU", "string", "wrapMode", "the wrap mode along u"),
+            used("wrapModeV", "string", "wrapMode", "the wrap mode along v"),
+            used("gamma", "float", "0",
+                 "0: the file's own (sRGB for 8- and 16-bit images, linear for float ones), "
+                 "-1: sRGB, else the power that linearises"),
+            used("filterType", "string", "ewa",
+                 "nearest; ewa and trilinear are looked up bilinearly (haze has no MIP maps: "
+                 "a warning when given)"),
+            used("maxAnisotropy", "float", "20", "accepted (EWA filtering's bound)"),
+            used("cache", "boolean", "", "accepted (Mitsuba's MIP map cache files)"),
+            used("channel", "string", "", "r, g, b or a: one channel of the file, as grey"),
+            {"raw", "boolean", "false", "Mitsuba 3: the values as they are (no gamma)",
+             ParamUse::Used, "", true},
+            m3ignored("accel", "boolean", "haze looks textures up directly")},
+           uvParams()));
+  add("texture", "checkerboard",
+      join({used("color0", "spectrum", "0.4", "where the parities of 2u and 2v agree, >= 0"),
+            used("color1", "spectrum", "0.2", "elsewhere, >= 0")},
+           uvParams()));
+  unsupported("texture",
+              {"gridtexture", "curvature", "vertexcolors", "wireframe", "mesh_attribute", "volume"},
+              "");
+  add("texture", "scale",
+      {used("scale", "spectrum", "1", "factor on the nested texture, >= 0"),
+       child("texture", "texture", "the texture scaled")});
 
   // --- medium, volume, phase ---
   add("medium", "homogeneous",
@@ -319,26 +389,74 @@ std::vector<PluginInfo> makeTable() {
       join(emitterCommon(),
            {used("radiance", "spectrum", "", "emitted radiance, >= 0 (required)"),
             ignored("toWorld", "transform", "an area light is placed by its shape")}));
-  unsupported("emitter", {"envmap", "sunsky", "sky", "sun", "collimated", "projector", "distant"},
+  add("emitter", "envmap",
+      join(emitterCommon(),
+           {used("filename", "string", "", "latitude-longitude radiance image (required)"),
+            used("scale", "float", "1", "factor on the image's values, >= 0"),
+            used("toWorld", "transform", "identity", "rotates the map (+y up, u = 0 toward -z)"),
+            used("gamma", "float", "0",
+                 "0: the file's (sRGB if 8- or 16-bit, else linear); -1: sRGB; else in (0, 10]"),
+            ignored("cache", "boolean", "haze keeps no MIP-map cache file; the image is the same"),
+            refused("bitmap", "data", "Mitsuba's in-memory image from another plugin"),
+            refused("intensityScale", "float", "renamed 'scale' (Mitsuba 0.6 refuses it too)"),
+            m3ignored("mis_compensation", "boolean", "haze samples by luminance; same image")}));
+  unsupported("emitter", {"sunsky", "sky", "sun", "collimated", "projector", "distant"},
               "issue 14");
 
   // --- sensor, film, rfilter, sampler ---
   add("sensor", "perspective",
-      join(sensorCommon(),
-           {used("fov", "float", "", "field of view, degrees, in (0, 180)"),
-            used("fovAxis", "string", "x", "x, y, diagonal, smaller or larger"),
-            used("focalLength", "string", "50mm", "35 mm equivalent focal length (without fov)"),
-            m3ignored("principal_point_offset_x", "float", "haze's principal point is the centre"),
+      join(join(sensorCommon(), fovParams()),
+           {m3ignored("principal_point_offset_x", "float", "haze's principal point is the centre"),
             m3ignored("principal_point_offset_y", "float",
                       "haze's principal point is the centre")}));
   add("sensor", "orthographic", sensorCommon());
-  unsupported("sensor",
-              {"thinlens", "telecentric", "spherical", "irradiancemeter", "radiancemeter",
-               "fluencemeter", "perspective_rdist", "batch"},
-              "");
+  {
+    std::vector<ParamInfo> lens;
+    for (ParamInfo& q : sensorCommon())
+      if (q.name != "focusDistance") lens.push_back(std::move(q));
+    add("sensor", "thinlens",
+        join(join(lens, fovParams()),
+             {used("apertureRadius", "float", "", "lens radius in scene units, >= 0 (required)"),
+              used("focusDistance", "float", "farClip",
+                   "distance of the sharp plane along the view axis, > 0")}));
+  }
+  add("sensor", "spherical",
+      join({used("toWorld", "transform", "identity",
+                 "places the panorama's centre (no scale): +y is the top row, -z the left edge")},
+           shutter()));
+  add("sensor", "radiancemeter",
+      join({used("toWorld", "transform", "identity",
+                 "the ray: from toWorld's origin along its +z (no scale); a 1x1 film"),
+            m3used("origin", "point", "0, 0, 0", "Mitsuba 3: the ray's origin (without to_world)"),
+            m3used("direction", "vector", "0, 0, 1",
+                   "Mitsuba 3: the ray's direction (without to_world)")},
+           shutter()));
+  add("sensor", "irradiancemeter",
+      join({refused("toWorld", "transform",
+                    "an irradiance meter takes its place from its parent shape")},
+           shutter()),
+      S::Supported, "nested in the shape it measures: the irradiance averaged over it, 1x1");
+  unsupported("sensor", {"telecentric", "fluencemeter", "perspective_rdist", "batch"}, "");
   add("film", "hdrfilm", filmParams(false));
   add("film", "ldrfilm", filmParams(true));
-  unsupported("film", {"tiledhdrfilm", "mfilm", "specfilm"}, "");
+  {
+    const char* why = "haze writes the format that the output file's extension names";
+    std::vector<ParamInfo> m;
+    for (ParamInfo& q : filmParams(false)) {
+      if (q.name == "componentFormat" || q.name == "attachLog" || q.name == "channelNames" ||
+          q.name == "banner")
+        continue;
+      if (q.name == "width") q = used("width", "integer", "1", "image width in pixels");
+      if (q.name == "height") q = used("height", "integer", "1", "image height in pixels");
+      m.push_back(std::move(q));
+    }
+    m.push_back(ignored("digits", "integer", why));
+    m.push_back(ignored("variable", "string", why));
+    add("film", "mfilm", m, S::Substituted,
+        "rendered as an hdrfilm (box filter by default), with a warning: haze writes the format "
+        "the -o file names");
+  }
+  unsupported("film", {"tiledhdrfilm", "specfilm"}, "");
   add("rfilter", "box", {used("radius", "float", "0.5", "half-width in pixels, > 0")});
   add("rfilter", "tent", {used("radius", "float", "1", "half-width in pixels, > 0")});
   add("rfilter", "gaussian", {used("stddev", "float", "0.5", "standard deviation in pixels, > 0")});

@@ -14,8 +14,8 @@ namespace haze {
 class RoughConductorBSDF final : public BSDF {
  public:
   // eta + i k relative to the exterior; perfectMirror: F = 1 (Mitsuba's material "none").
-  RoughConductorBSDF(const MicrofacetDistribution& dist, const Color& eta, const Color& k,
-                     const Color& specR, bool perfectMirror)
+  RoughConductorBSDF(const MicrofacetParam& dist, const Color& eta, const Color& k,
+                     const SpectrumParam& specR, bool perfectMirror)
       : dist_(dist), eta_(eta), k_(k), specR_(specR), mirror_(perfectMirror) {}
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
@@ -25,17 +25,18 @@ class RoughConductorBSDF final : public BSDF {
   std::string describe() const override;
 
  private:
-  Color fresnel(float cosThetaI) const;
-  MicrofacetDistribution dist_;
-  Color eta_, k_, specR_;
+  Color fresnel(float cosThetaI, Vec2 uv) const;
+  MicrofacetParam dist_;
+  Color eta_, k_;
+  SpectrumParam specR_;
   bool mirror_;
 };
 
 // A rough dielectric interface, reflecting and refracting; eta = intIOR / extIOR.
 class RoughDielectricBSDF final : public BSDF {
  public:
-  RoughDielectricBSDF(const MicrofacetDistribution& dist, float eta, const Color& specR,
-                      const Color& specT)
+  RoughDielectricBSDF(const MicrofacetParam& dist, float eta, const SpectrumParam& specR,
+                      const SpectrumParam& specT)
       : dist_(dist), eta_(eta), specR_(specR), specT_(specT) {}
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
@@ -45,9 +46,9 @@ class RoughDielectricBSDF final : public BSDF {
   std::string describe() const override;
 
  private:
-  MicrofacetDistribution dist_;
+  MicrofacetParam dist_;
   float eta_;
-  Color specR_, specT_;
+  SpectrumParam specR_, specT_;
 };
 
 // The energy a rough dielectric interface transmits from a direction of cosine mu,
@@ -70,8 +71,8 @@ class RoughTransmittance {
 // base, seen through the coating's rough transmittance.
 class RoughPlasticBSDF final : public BSDF {
  public:
-  RoughPlasticBSDF(const MicrofacetDistribution& dist, float eta, const Color& diffuse,
-                   const Color& specular, bool nonlinear);
+  RoughPlasticBSDF(const MicrofacetDistribution& dist, float eta, const SpectrumParam& diffuse,
+                   const SpectrumParam& specular, bool nonlinear);
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
@@ -83,9 +84,9 @@ class RoughPlasticBSDF final : public BSDF {
   float glossyProbability(float cosThetaO) const;
   MicrofacetDistribution dist_;
   float eta_;
-  Color diffuse_, specular_, diffuseScaled_;
+  SpectrumParam diffuse_, specular_;
   bool nonlinear_;
-  float specWeight_;
+  float specWeight_, fdrInt_;
   RoughTransmittance external_;
 };
 
@@ -94,7 +95,7 @@ class RoughPlasticBSDF final : public BSDF {
 // the full one with the interreflection term.
 class RoughDiffuseBSDF final : public BSDF {
  public:
-  RoughDiffuseBSDF(const Color& reflectance, float alpha, bool fast)
+  RoughDiffuseBSDF(const SpectrumParam& reflectance, float alpha, bool fast)
       : r_(reflectance), alpha_(alpha), fast_(fast) {}
   Color eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const override;
   float pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx = {}) const override;
@@ -104,7 +105,7 @@ class RoughDiffuseBSDF final : public BSDF {
   std::string describe() const override;
 
  private:
-  Color r_;
+  SpectrumParam r_;
   float alpha_;
   bool fast_;
 };

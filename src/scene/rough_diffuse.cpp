@@ -28,7 +28,7 @@ Color RoughDiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& 
   if (fast_) {
     // The qualitative model: A + B max(0, cos(phi_i - phi_o)) sin(alpha) tan(beta)
     float A = 1.0f - 0.5f * s2 / (s2 + 0.33f), B = 0.45f * s2 / (s2 + 0.09f);
-    return r_ * (kInvPi * wi.z * (A + B * std::max(cosPhi, 0.0f) * sinA * tanB));
+    return r_.at(ctx.uv) * (kInvPi * wi.z * (A + B * std::max(cosPhi, 0.0f) * sinA * tanB));
   }
   const float a = std::acos(std::clamp(cosA, -1.0f, 1.0f));
   const float b = std::acos(std::clamp(cosB, -1.0f, 1.0f));
@@ -42,7 +42,8 @@ Color RoughDiffuseBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& 
   float single = C1 + cosPhi * C2 * tanB + (1.0f - std::abs(cosPhi)) * C3 * tanHalf;
   // The interreflection term: 0.17 rho^2 / pi sigma^2 / (sigma^2 + 0.13) [1 - cos (2 beta / pi)^2]
   float inter = 0.17f * s2 / (s2 + 0.13f) * (1.0f - cosPhi * k2b * k2b);
-  return (r_ * single + r_ * r_ * inter) * (kInvPi * wi.z);
+  const Color r = r_.at(ctx.uv);
+  return (r * single + r * r * inter) * (kInvPi * wi.z);
 }
 
 float RoughDiffuseBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
@@ -63,7 +64,7 @@ bool RoughDiffuseBSDF::sample(const Vec3& wo, Vec2 u, float, const BSDFContext& 
 }
 
 std::string RoughDiffuseBSDF::describe() const {
-  return fmt::format("roughdiffuse reflectance=({}, {}, {}) alpha={}{}", r_.r, r_.g, r_.b, alpha_,
+  return fmt::format("roughdiffuse reflectance={} alpha={}{}", r_.describe(), alpha_,
                      fast_ ? " (fast approximation)" : "");
 }
 

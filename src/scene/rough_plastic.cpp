@@ -49,7 +49,8 @@ float RoughTransmittance::eval(float mu) const {
 }
 
 RoughPlasticBSDF::RoughPlasticBSDF(const MicrofacetDistribution& dist, float eta,
-                                   const Color& diffuse, const Color& specular, bool nonlinear)
+                                   const SpectrumParam& diffuse, const SpectrumParam& specular,
+                                   bool nonlinear)
     : dist_(dist),
       eta_(eta),
       diffuse_(diffuse),
@@ -58,12 +59,10 @@ RoughPlasticBSDF::RoughPlasticBSDF(const MicrofacetDistribution& dist, float eta
       external_(dist, eta) {
   // The fraction of the base's diffuse light the coating sends back down: 1 - the
   // internal interface's diffuse transmittance (Weidlich & Wilkie 2007, section 3).
-  const float fdrInt = 1.0f - RoughTransmittance(dist, 1.0f / eta).diffuse();
-  float sLum = specular_.luminance(), dLum = diffuse_.luminance();
+  fdrInt_ = 1.0f - RoughTransmittance(dist, 1.0f / eta).diffuse();
+  // Textures weigh the lobes by their averages, as Mitsuba's.
+  float sLum = specular_.average().luminance(), dLum = diffuse_.average().luminance();
   specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
-  for (int c = 0; c < 3; ++c)
-    diffuseScaled_[c] =
-        nonlinear_ ? diffuse_[c] / (1.0f - diffuse_[c] * fdrInt) : diffuse_[c] / (1.0f - fdrInt);
 }
 
 float RoughPlasticBSDF::glossyProbability(float cosThetaO) const {
@@ -78,13 +77,17 @@ Color RoughPlasticBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& 
   if (ctx.wants(kGlossyLobe)) {
     Vec3 m = normalize(wo + wi);
     float F = fresnelDielectric(dot(wo, m), eta_);
-    f += specular_ * (F * dist_.D(m) * dist_.G(wo, wi, m) / (4.0f * wo.z));  // Walter eq. 20
+    f += specular_.at(ctx.uv) *
+         (F * dist_.D(m) * dist_.G(wo, wi, m) / (4.0f * wo.z));  // Walter eq. 20
   }
   if (ctx.wants(kDiffuseLobe)) {
     // The base's light leaves through the coating: T(wi) T(wo) / eta^2 (the radiance
     // spreads over the larger outside solid angle).
     float t = external_.eval(wi.z) * external_.eval(wo.z) / (eta_ * eta_);
-    f += diffuseScaled_ * (kInvPi * wi.z * t);
+    Color d = diffuse_.at(ctx.uv), scaled;
+    for (int c = 0; c < 3; ++c)
+      scaled[c] = nonlinear_ ? d[c] / (1.0f - d[c] * fdrInt_) : d[c] / (1.0f - fdrInt_);
+    f += scaled * (kInvPi * wi.z * t);
   }
   return f;
 }
@@ -126,8 +129,8 @@ bool RoughPlasticBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFCon
 }
 
 std::string RoughPlasticBSDF::describe() const {
-  return fmt::format("roughplastic {} eta={} diffuseReflectance=({}, {}, {})", dist_.describe(),
-                     eta_, diffuse_.r, diffuse_.g, diffuse_.b);
+  return fmt::format("roughplastic {} eta={} diffuseReflectance={}", dist_.describe(), eta_,
+                     diffuse_.describe());
 }
 
 }  // namespace haze
