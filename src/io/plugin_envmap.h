@@ -1,6 +1,6 @@
 // Mitsuba's `envmap` emitter from its parsed parameters: the image read and made linear
 // (its gamma), checked (finite, non-negative, not all black) and scaled. Internal to the
-// scene loader (plugins.cpp's buildEmitter calls it).
+// scene loader (plugin_emitters.cpp calls it).
 #pragma once
 #include <memory>
 

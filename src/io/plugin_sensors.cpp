@@ -135,8 +135,10 @@ void Builder::buildSensor(PluginSpec& s, Object& o) {
     } else {
       o.camera.emplace(Camera::Kind::Perspective, toWorld, w, h, fovX, nearClip, farClip);
     }
-  } else {
+  } else if (s.type == "orthographic") {
     o.camera.emplace(Camera::Kind::Orthographic, toWorld, w, h, 0.0f, nearClip, farClip);
+  } else {
+    throwInput(s.loc, "internal: sensorTypes() names '{}' without a builder", s.type);
   }
   o.camera->medium = medium;
 }
@@ -217,10 +219,55 @@ void Builder::buildRFilter(PluginSpec& s, Object& o) {
     f.stddev = p.getFloatInRange("stddev", 0.5f, 0.0f, 1e30f, true, false);
     f.radius = 4.0f * f.stddev;
   } else {
-    logWarning(fmt::format("{}: rfilter '{}' is not supported; using a gaussian (stddev 0.5)",
-                           s.loc.str(), s.type));
+    throwInput(s.loc, "internal: rfilterTypes() names '{}' without a builder", s.type);
   }
   o.filter = f;
+}
+
+// mitchell, catmullrom, lanczos: a gaussian instead, with a warning.
+void Builder::buildSubstitutedRFilter(PluginSpec& s, Object& o) {
+  logWarning(fmt::format("{}: rfilter '{}' is not supported; using a gaussian (stddev 0.5)",
+                         s.loc.str(), s.type));
+  o.filter = FilmFilter();
+}
+
+const std::vector<Registration>& Builder::sensorTypes() {
+  static const std::vector<Registration> r = {
+      {"perspective", &Builder::buildSensor},   {"orthographic", &Builder::buildSensor},
+      {"thinlens", &Builder::buildSensor},      {"spherical", &Builder::buildSensor},
+      {"radiancemeter", &Builder::buildSensor}, {"irradiancemeter", &Builder::buildSensor},
+  };
+  return r;
+}
+
+const std::vector<Registration>& Builder::filmTypes() {
+  static const std::vector<Registration> r = {{"hdrfilm", &Builder::buildFilm},
+                                              {"ldrfilm", &Builder::buildFilm},
+                                              {"mfilm", &Builder::buildFilm}};
+  return r;
+}
+
+const std::vector<Registration>& Builder::rfilterTypes() {
+  static const std::vector<Registration> r = {
+      {"box", &Builder::buildRFilter},
+      {"tent", &Builder::buildRFilter},
+      {"gaussian", &Builder::buildRFilter},
+      {"mitchell", &Builder::buildSubstitutedRFilter},
+      {"catmullrom", &Builder::buildSubstitutedRFilter},
+      {"lanczos", &Builder::buildSubstitutedRFilter},
+  };
+  return r;
+}
+
+// Every Mitsuba sampler is accepted; all but independent with a warning.
+const std::vector<Registration>& Builder::samplerTypes() {
+  static const std::vector<Registration> r = {
+      {"independent", &Builder::buildSampler}, {"stratified", &Builder::buildSampler},
+      {"ldsampler", &Builder::buildSampler},   {"halton", &Builder::buildSampler},
+      {"hammersley", &Builder::buildSampler},  {"sobol", &Builder::buildSampler},
+      {"multijitter", &Builder::buildSampler}, {"orthogonal", &Builder::buildSampler},
+  };
+  return r;
 }
 
 void Builder::buildSampler(PluginSpec& s, Object& o) {

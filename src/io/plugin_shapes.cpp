@@ -70,82 +70,104 @@ TriangleMesh loadMeshFile(const PluginSpec& s) {
 
 }  // namespace
 
-void Builder::buildShape(PluginSpec& s, Object& o) {
+const std::vector<Registration>& Builder::shapeTypes() {
+  static const std::vector<Registration> r = {
+      {"obj", &Builder::buildMeshFile},        {"ply", &Builder::buildMeshFile},
+      {"serialized", &Builder::buildMeshFile}, {"rectangle", &Builder::buildRectangle},
+      {"cube", &Builder::buildCube},           {"disk", &Builder::buildDisk},
+      {"cylinder", &Builder::buildCylinder},   {"sphere", &Builder::buildSphere},
+  };
+  return r;
+}
+
+void Builder::buildSphere(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
-  Shape shape;
-  shape.type = s.type;
-  shape.id = s.id;
   Transform toWorld = p.getTransform("toWorld", Transform());
   bool flip = p.getBool("flipNormals", false);
-  if (s.type == "sphere") {
-    Vec3 center = p.getPoint("center", Vec3(0.0f));
-    float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
-    float scale = similarityScale(toWorld);
-    if (scale <= 0)
-      p.fail("toWorld",
-             "must be a similarity (uniform scale, rotation, translation) for a "
-             "sphere");
-    shape.kind = Shape::Kind::Sphere;
-    shape.center = toWorld.point(center);
-    shape.radius = radius * scale;
-    shape.flipNormals = flip;
-  } else {
-    TriangleMesh mesh;
-    if (s.type == "obj" || s.type == "ply" || s.type == "serialized") {
-      mesh = loadMeshFile(s);
-      bool faceNormals = p.getBool("faceNormals", false);
-      if (s.type == "obj") {
-        if (p.has("shapeIndex"))
-          p.fail("shapeIndex", "is not supported: haze loads every object of the file as one mesh");
-        if (p.getBool("flipTexCoords", true))
-          for (auto& uv : mesh.uvs) uv.y = 1.0f - uv.y;
-      }
-      // Mitsuba rebuilds a mesh's normals for maxSmoothAngle (dropping the file's); haze
-      // smooths over all angles, with one line saying so (an error with --strict, as
-      // for every parameter haze ignores).
-      if (s.type == "serialized" && p.has("maxSmoothAngle")) {
-        if (faceNormals)
-          p.fail("maxSmoothAngle", "cannot be given with faceNormals (as in Mitsuba)");
-        std::string msg = fmt::format(
-            "{}: parameter 'maxSmoothAngle' is not honoured: haze smooths the normals over all "
-            "angles",
-            p.pluginName());
-        if (p.strict())
-          throw InputError(p.locOf("maxSmoothAngle"), msg + " (an error with --strict)");
-        logWarning(fmt::format("{}: {}", p.locOf("maxSmoothAngle").str(), msg));
-        mesh.normals.clear();
-      }
-      if (faceNormals)
-        mesh.normals.clear();
-      else if (mesh.normals.empty())
-        computeSmoothNormals(mesh);
-    } else if (s.type == "rectangle") {
-      mesh = makeRectangle();
-    } else if (s.type == "cube") {
-      mesh = makeCube();
-    } else if (s.type == "cylinder") {
-      Vec3 p0 = p.getPoint("p0", Vec3(0.0f));
-      Vec3 p1 = p.getPoint("p1", Vec3(0.0f, 0.0f, 1.0f));
-      float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
-      if (!(length(p1 - p0) > 0)) {
-        bool named1 = p.has("p1");
-        p.fail(named1 ? "p1" : "p0",
-               fmt::format("is ({}, {}, {}), the same point as '{}': the axis needs two "
-                           "different points",
-                           p1.x, p1.y, p1.z, named1 ? "p0" : "p1"));
-      }
-      mesh = makeCylinder();
-      mesh.applyTransform(cylinderToObject(p0, p1, radius));
-    } else {
-      mesh = makeDisk();
-    }
-    mesh.applyTransform(toWorld);
-    if (flip) mesh.flip();
-    std::string bad = mesh.validate();
-    if (!bad.empty()) throwInput(s.loc, "<shape type=\"{}\">: after toWorld, {}", s.type, bad);
-    shape.mesh = std::move(mesh);
-  }
+  Vec3 center = p.getPoint("center", Vec3(0.0f));
+  float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
+  float scale = similarityScale(toWorld);
+  if (scale <= 0)
+    p.fail("toWorld",
+           "must be a similarity (uniform scale, rotation, translation) for a "
+           "sphere");
+  Shape shape;
+  shape.kind = Shape::Kind::Sphere;
+  shape.center = toWorld.point(center);
+  shape.radius = radius * scale;
+  shape.flipNormals = flip;
+  finishShape(s, o, std::move(shape));
+}
 
+// obj, ply and serialized (the type decides the reader).
+void Builder::buildMeshFile(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  TriangleMesh mesh = loadMeshFile(s);
+  bool faceNormals = p.getBool("faceNormals", false);
+  if (s.type == "obj") {
+    if (p.has("shapeIndex"))
+      p.fail("shapeIndex", "is not supported: haze loads every object of the file as one mesh");
+    if (p.getBool("flipTexCoords", true))
+      for (auto& uv : mesh.uvs) uv.y = 1.0f - uv.y;
+  }
+  // Mitsuba rebuilds a mesh's normals for maxSmoothAngle (dropping the file's); haze
+  // smooths over all angles, with one line saying so (an error with --strict, as
+  // for every parameter haze ignores).
+  if (s.type == "serialized" && p.has("maxSmoothAngle")) {
+    if (faceNormals) p.fail("maxSmoothAngle", "cannot be given with faceNormals (as in Mitsuba)");
+    std::string msg = fmt::format(
+        "{}: parameter 'maxSmoothAngle' is not honoured: haze smooths the normals over all "
+        "angles",
+        p.pluginName());
+    if (p.strict()) throw InputError(p.locOf("maxSmoothAngle"), msg + " (an error with --strict)");
+    logWarning(fmt::format("{}: {}", p.locOf("maxSmoothAngle").str(), msg));
+    mesh.normals.clear();
+  }
+  if (faceNormals)
+    mesh.normals.clear();
+  else if (mesh.normals.empty())
+    computeSmoothNormals(mesh);
+  finishMesh(s, o, std::move(mesh));
+}
+
+void Builder::buildRectangle(PluginSpec& s, Object& o) { finishMesh(s, o, makeRectangle()); }
+void Builder::buildCube(PluginSpec& s, Object& o) { finishMesh(s, o, makeCube()); }
+void Builder::buildDisk(PluginSpec& s, Object& o) { finishMesh(s, o, makeDisk()); }
+
+void Builder::buildCylinder(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  Vec3 p0 = p.getPoint("p0", Vec3(0.0f));
+  Vec3 p1 = p.getPoint("p1", Vec3(0.0f, 0.0f, 1.0f));
+  float radius = p.getFloatInRange("radius", 1.0f, 0.0f, 1e30f, true, false);
+  if (!(length(p1 - p0) > 0)) {
+    bool named1 = p.has("p1");
+    p.fail(named1 ? "p1" : "p0",
+           fmt::format("is ({}, {}, {}), the same point as '{}': the axis needs two "
+                       "different points",
+                       p1.x, p1.y, p1.z, named1 ? "p0" : "p1"));
+  }
+  TriangleMesh mesh = makeCylinder();
+  mesh.applyTransform(cylinderToObject(p0, p1, radius));
+  finishMesh(s, o, std::move(mesh));
+}
+
+// A mesh in object space: toWorld, flipNormals, validation.
+void Builder::finishMesh(PluginSpec& s, Object& o, TriangleMesh mesh) {
+  const Properties& p = s.params.props;
+  mesh.applyTransform(p.getTransform("toWorld", Transform()));
+  if (p.getBool("flipNormals", false)) mesh.flip();
+  std::string bad = mesh.validate();
+  if (!bad.empty()) throwInput(s.loc, "<shape type=\"{}\">: after toWorld, {}", s.type, bad);
+  Shape shape;
+  shape.mesh = std::move(mesh);
+  finishShape(s, o, std::move(shape));
+}
+
+// What every shape takes: its media, an area emitter, a BSDF (or Mitsuba's default), a
+// nested sensor.
+void Builder::finishShape(PluginSpec& s, Object& o, Shape shape) {
+  shape.type = s.type;
+  shape.id = s.id;
   for (Child* m : takeChildren(s, "medium")) {
     const Medium* medium = m->obj->medium.get();
     if (m->name == "interior" || m->name == "exterior") {

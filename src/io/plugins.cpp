@@ -19,46 +19,6 @@ using xml::suggestion;
 
 namespace {
 
-struct TypeTable {
-  std::string element;
-  std::vector<std::string> supported;
-  std::vector<std::string> unsupported;  // Mitsuba 0.6 plugins haze does not implement
-};
-
-const std::vector<TypeTable>& typeTables() {
-  static const std::vector<TypeTable> tables = {
-      {"shape",
-       {"obj", "ply", "serialized", "rectangle", "cube", "disk", "sphere", "cylinder"},
-       {"shapegroup", "instance", "hair", "heightfield"}},
-      {"medium", {"homogeneous", "heterogeneous"}, {}},
-      {"volume", {"constvolume", "gridvolume", "vdbvolume"}, {"hgridvolume", "volcache"}},
-      {"phase",
-       {"isotropic", "hg"},
-       {"rayleigh", "kkay", "microflake", "mixturephase", "sssmicroflake"}},
-      {"emitter",
-       {"point", "spot", "directional", "constant", "envmap", "area"},
-       {"sunsky", "sky", "sun", "collimated"}},
-      {"sensor",
-       {"perspective", "orthographic", "thinlens", "spherical", "radiancemeter", "irradiancemeter"},
-       {"telecentric", "fluencemeter", "perspective_rdist"}},
-      {"film", {"hdrfilm", "ldrfilm", "mfilm"}, {"tiledhdrfilm"}},
-      // mitchell, catmullrom and lanczos are accepted with a warning (gaussian instead).
-      {"rfilter", {"box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos"}, {}},
-      // Every Mitsuba sampler is accepted; all but independent with a warning.
-      {"sampler",
-       {"independent", "stratified", "ldsampler", "halton", "hammersley", "sobol", "multijitter",
-        "orthogonal"},
-       {}},
-  };
-  return tables;
-}
-
-const TypeTable* tableFor(const std::string& element) {
-  for (const auto& t : typeTables())
-    if (t.element == element) return &t;
-  return nullptr;
-}
-
 bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
@@ -85,8 +45,40 @@ std::optional<std::vector<std::string>> supportedTypes(const std::string& elemen
   };
   if (element == "bsdf") return names(bsdfRegistry());
   if (element == "texture") return names(textureRegistry());
-  if (const TypeTable* t = tableFor(element)) return t->supported;
+  if (const auto* r = Builder::registry(element)) return names(*r);
   return std::nullopt;
+}
+
+const std::vector<Registration>* Builder::registry(const std::string& e) {
+  if (e == "shape") return &shapeTypes();
+  if (e == "emitter") return &emitterTypes();
+  if (e == "medium") return &mediumTypes();
+  if (e == "volume") return &volumeTypes();
+  if (e == "phase") return &phaseTypes();
+  if (e == "sensor") return &sensorTypes();
+  if (e == "film") return &filmTypes();
+  if (e == "rfilter") return &rfilterTypes();
+  if (e == "sampler") return &samplerTypes();
+  return nullptr;
+}
+
+const std::vector<Registration>& Builder::mediumTypes() {
+  static const std::vector<Registration> r = {{"homogeneous", &Builder::buildHomogeneous},
+                                              {"heterogeneous", &Builder::buildHeterogeneous}};
+  return r;
+}
+
+const std::vector<Registration>& Builder::volumeTypes() {
+  static const std::vector<Registration> r = {{"constvolume", &Builder::buildConstVolume},
+                                              {"gridvolume", &Builder::buildGridVolume},
+                                              {"vdbvolume", &Builder::buildVdbVolume}};
+  return r;
+}
+
+const std::vector<Registration>& Builder::phaseTypes() {
+  static const std::vector<Registration> r = {{"isotropic", &Builder::buildIsotropic},
+                                              {"hg", &Builder::buildHenyeyGreenstein}};
+  return r;
 }
 
 void checkPluginType(const std::string& element, const std::string& type, const SourceLoc& loc) {
@@ -94,8 +86,7 @@ void checkPluginType(const std::string& element, const std::string& type, const 
   if (!supported) return;  // integrator: any type, checked by the integrator layer
   if (contains(*supported, type)) return;
   const PluginInfo* info = findPlugin(element, type);
-  const TypeTable* t = tableFor(element);
-  if ((info && info->status == PluginStatus::Unsupported) || (t && contains(t->unsupported, type)))
+  if (info && info->status == PluginStatus::Unsupported)
     throwInput(loc, "unsupported {} type '{}'; supported: {}", element, type,
                joinNames(*supported));
   throwInput(loc, "unknown {} type '{}'{}; supported: {}", element, type,
@@ -136,30 +127,17 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
   o->id = s.id;
   o->loc = s.loc;
   const std::string& e = s.element;
-  if (e == "bsdf")
+  if (e == "bsdf") {
     buildBsdf(s, *o);
-  else if (e == "medium")
-    buildMedium(s, *o);
-  else if (e == "phase")
-    buildPhase(s, *o);
-  else if (e == "volume")
-    buildVolume(s, *o);
-  else if (e == "texture")
+  } else if (e == "texture") {
     buildTexture(s, *o);
-  else if (e == "shape")
-    buildShape(s, *o);
-  else if (e == "emitter")
-    buildEmitter(s, *o);
-  else if (e == "sensor")
-    buildSensor(s, *o);
-  else if (e == "film")
-    buildFilm(s, *o);
-  else if (e == "rfilter")
-    buildRFilter(s, *o);
-  else if (e == "sampler")
-    buildSampler(s, *o);
-  else if (e != "integrator")
+  } else if (const auto* types = registry(e)) {
+    const Registration* r = findRegistration(*types, s.type);
+    if (!r) throwInput(s.loc, "unknown {} type '{}'", e, s.type);  // checkPluginType said so
+    (this->*(r->build))(s, *o);
+  } else if (e != "integrator") {
     throwInput(s.loc, "<{}> is not supported", e);
+  }
   if (e == "integrator") {
     // A wrapper (Mitsuba's adaptive, irrcache, aov, a fork's statistics) renders what the
     // integrator inside it renders: haze renders that one.
@@ -188,32 +166,43 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
   return o;
 }
 
-void Builder::buildPhase(PluginSpec& s, Object& o) {
-  if (s.type == "isotropic") {
-    o.phase = std::make_shared<IsotropicPhase>();
-  } else {
-    const float def = s.mitsuba3 ? 0.8f : 0.0f;  // Mitsuba 3's hg defaults to g = 0.8
-    float g = s.params.props.getFloatInRange("g", def, -1.0f, 1.0f, true, true);
-    o.phase = std::make_shared<HenyeyGreenstein>(g);
-  }
+void Builder::buildIsotropic(PluginSpec&, Object& o) {
+  o.phase = std::make_shared<IsotropicPhase>();
 }
 
-void Builder::buildVolume(PluginSpec& s, Object& o) {
-  const Properties& p = s.params.props;
-  if (s.type == "constvolume") {
-    o.volume = std::make_shared<ConstVolume>(p.getColor("value", Color(1.0f)));
-    return;
-  }
+void Builder::buildHenyeyGreenstein(PluginSpec& s, Object& o) {
+  const float def = s.mitsuba3 ? 0.8f : 0.0f;  // Mitsuba 3's hg defaults to g = 0.8
+  float g = s.params.props.getFloatInRange("g", def, -1.0f, 1.0f, true, true);
+  o.phase = std::make_shared<HenyeyGreenstein>(g);
+}
+
+void Builder::buildConstVolume(PluginSpec& s, Object& o) {
+  o.volume = std::make_shared<ConstVolume>(s.params.props.getColor("value", Color(1.0f)));
+}
+
+namespace {
+std::string volumePath(const Properties& p) {
   std::string name = p.getString("filename");
   SourceLoc at = p.locOf("filename");
   auto path = xml::resolvePath(name, at.file);
   if (!path) throwInput(at, "volume file '{}' not found", name);
+  return *path;
+}
+}  // namespace
+
+void Builder::buildVdbVolume(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  std::string path = volumePath(p);
   Transform toWorld = p.getTransform("toWorld", Transform());
-  if (s.type == "vdbvolume") {
-    o.volume = readVdbVolume(*path, p.getString("grid", "density"), toWorld, at);
-    return;
-  }
-  GridData grid = readVol(*path, at);
+  o.volume = readVdbVolume(path, p.getString("grid", "density"), toWorld, p.locOf("filename"));
+}
+
+void Builder::buildGridVolume(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  std::string path = volumePath(p), name = p.getString("filename");
+  SourceLoc at = p.locOf("filename");
+  Transform toWorld = p.getTransform("toWorld", Transform());
+  GridData grid = readVol(path, at);
   // Mitsuba 3 places a grid in the unit cube (times to_world) unless use_grid_bbox.
   if (s.mitsuba3 && !p.getBool("use_grid_bbox", false)) grid.box = Bounds3{Vec3(0.0f), Vec3(1.0f)};
   p.declare("use_grid_bbox");
@@ -276,11 +265,7 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   scene_.media.push_back(m);
 }
 
-void Builder::buildMedium(PluginSpec& s, Object& o) {
-  if (s.type == "heterogeneous") {
-    buildHeterogeneous(s, o);
-    return;
-  }
+void Builder::buildHomogeneous(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
   if (p.has("material"))
     p.fail("material",
@@ -320,51 +305,6 @@ void Builder::buildMedium(PluginSpec& s, Object& o) {
   m->id = s.id;
   o.medium = m;
   scene_.media.push_back(m);
-}
-
-void Builder::buildEmitter(PluginSpec& s, Object& o) {
-  const Properties& p = s.params.props;
-  std::shared_ptr<Light> light;
-  if (s.type == "point") {
-    if (p.has("position") && p.has("toWorld"))
-      p.fail("position", "and 'toWorld' cannot both be given");
-    Vec3 pos = p.getTransform("toWorld", Transform()).point({0, 0, 0});
-    pos = p.getPoint("position", pos);
-    light = std::make_shared<PointLight>(pos, p.getNonNegativeColor("intensity", Color(1.0f)));
-  } else if (s.type == "spot") {
-    Transform toWorld = p.getTransform("toWorld", Transform());
-    Color intensity = p.getNonNegativeColor("intensity", Color(1.0f));
-    float cutoff = p.getFloatInRange("cutoffAngle", 20.0f, 0.0f, 90.0f, true, false);
-    float beam = p.getFloatInRange("beamWidth", cutoff * 0.75f, 0.0f, cutoff, true, false);
-    light = std::make_shared<SpotLight>(toWorld, intensity, cutoff, beam);
-  } else if (s.type == "directional") {
-    if (p.has("direction") && p.has("toWorld"))
-      p.fail("direction", "and 'toWorld' cannot both be given");
-    Vec3 d = p.getTransform("toWorld", Transform()).vector({0, 0, 1});
-    d = p.getVector("direction", d);
-    if (!(length(d) > 0))
-      p.fail(p.has("direction") ? "direction" : "toWorld", "gives a zero direction");
-    light = std::make_shared<DirectionalLight>(d, p.getNonNegativeColor("irradiance", Color(1.0f)));
-  } else if (s.type == "constant") {
-    light = std::make_shared<ConstantEnvironment>(p.getNonNegativeColor("radiance", Color(1.0f)));
-  } else if (s.type == "envmap") {
-    light = buildEnvironmentMap(p);
-  } else {  // area
-    if (!p.has("radiance")) p.fail("radiance", "is required");
-    o.areaEmitter = true;
-    o.radiance = p.getNonNegativeColor("radiance", Color(0.0f));
-  }
-  if (Child* m = takeOne(s, "medium")) {
-    if (o.areaEmitter)
-      throwInput(m->loc,
-                 "an area emitter sits in its shape's exterior medium; give the "
-                 "medium to the shape (<ref name=\"exterior\" .../>)");
-    light->medium = m->obj->medium.get();
-  }
-  if (light) {
-    light->id = s.id;
-    o.light = light;
-  }
 }
 
 void Builder::addToScene(const std::shared_ptr<Object>& o) {

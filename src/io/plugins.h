@@ -108,6 +108,14 @@ const Registration* findRegistration(const std::vector<Registration>& table,
   return nullptr;
 }
 
+class Builder;
+// The other kinds' builders are members of Builder (they add to the scene).
+using BuildFn = void (Builder::*)(PluginSpec&, Object&);
+struct Registration {
+  const char* type;
+  BuildFn build;
+};
+
 class Builder {
  public:
   explicit Builder(Scene& scene) : scene_(scene) {}
@@ -119,19 +127,52 @@ class Builder {
   void finish();
   // No <sensor>: a perspective camera that sees the whole scene, as Mitsuba makes.
   static Camera defaultCamera(const Bounds3& bounds, const Film& film);
+  // The types of an element and their builders (null for bsdf and texture, which have
+  // registries of their own, and for integrator, which takes any type). One table per
+  // element, in the file that builds it.
+  static const std::vector<Registration>* registry(const std::string& element);
 
  private:
+  static const std::vector<Registration>& shapeTypes();    // plugin_shapes.cpp
+  static const std::vector<Registration>& emitterTypes();  // plugin_emitters.cpp
+  static const std::vector<Registration>& mediumTypes();   // plugins.cpp (also volume, phase)
+  static const std::vector<Registration>& volumeTypes();
+  static const std::vector<Registration>& phaseTypes();
+  static const std::vector<Registration>& sensorTypes();  // plugin_sensors.cpp (and the rest)
+  static const std::vector<Registration>& filmTypes();
+  static const std::vector<Registration>& rfilterTypes();
+  static const std::vector<Registration>& samplerTypes();
+
   void buildBsdf(PluginSpec& s, Object& o);
-  void buildMedium(PluginSpec& s, Object& o);
-  void buildHeterogeneous(PluginSpec& s, Object& o);
-  void buildVolume(PluginSpec& s, Object& o);
   void buildTexture(PluginSpec& s, Object& o);
-  void buildPhase(PluginSpec& s, Object& o);
-  void buildShape(PluginSpec& s, Object& o);
-  void buildEmitter(PluginSpec& s, Object& o);
+  void buildHomogeneous(PluginSpec& s, Object& o);
+  void buildHeterogeneous(PluginSpec& s, Object& o);
+  void buildConstVolume(PluginSpec& s, Object& o);
+  void buildGridVolume(PluginSpec& s, Object& o);
+  void buildVdbVolume(PluginSpec& s, Object& o);
+  void buildIsotropic(PluginSpec& s, Object& o);
+  void buildHenyeyGreenstein(PluginSpec& s, Object& o);
+  // Shapes: each type's geometry, then what every shape takes (finishShape).
+  void buildMeshFile(PluginSpec& s, Object& o);
+  void buildRectangle(PluginSpec& s, Object& o);
+  void buildCube(PluginSpec& s, Object& o);
+  void buildDisk(PluginSpec& s, Object& o);
+  void buildCylinder(PluginSpec& s, Object& o);
+  void buildSphere(PluginSpec& s, Object& o);
+  void finishMesh(PluginSpec& s, Object& o, TriangleMesh mesh);
+  void finishShape(PluginSpec& s, Object& o, Shape shape);
+  // Emitters: each type's light, then the medium it sits in (finishEmitter).
+  void buildPoint(PluginSpec& s, Object& o);
+  void buildSpot(PluginSpec& s, Object& o);
+  void buildDirectional(PluginSpec& s, Object& o);
+  void buildConstant(PluginSpec& s, Object& o);
+  void buildEnvmap(PluginSpec& s, Object& o);
+  void buildArea(PluginSpec& s, Object& o);
+  void finishEmitter(PluginSpec& s, Object& o, std::shared_ptr<Light> light);
   void buildSensor(PluginSpec& s, Object& o);
   void buildFilm(PluginSpec& s, Object& o);
   void buildRFilter(PluginSpec& s, Object& o);
+  void buildSubstitutedRFilter(PluginSpec& s, Object& o);
   void buildSampler(PluginSpec& s, Object& o);
   const BSDF* defaultBsdf(float reflectance);
 
