@@ -103,11 +103,7 @@ fi
   cat out/gallery-table.md
   echo "$end"
 } > out/gallery-block.md
-awk -v b="$begin" -v e="$end" -v f=out/gallery-block.md '
-  $0 == b { while ((getline l < f) > 0) print l; skip = 1; next }
-  $0 == e { skip = 0; next }
-  !skip { print }' docs/results.md > out/results.md.new
-mv out/results.md.new docs/results.md
+bench/results-block.sh "$begin" "$end" out/gallery-block.md
 
 # The page: no external scripts or fonts; works from the file system.
 html() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }

@@ -60,9 +60,6 @@ table() {
 table > out/plugins-table.md
 
 begin="<!-- plugins-page:begin -->" end="<!-- plugins-page:end -->"
-if ! grep -q "$begin" docs/results.md; then
-  printf '\n### Plugin test scenes at equal time\n\n%s\n%s\n' "$begin" "$end" >> docs/results.md
-fi
 {
   echo "$begin"
   echo "\`bench/plugins.sh\`: scenes/plugins/*.xml at 240x160, $T s per integrator on $(nproc) cores"
@@ -72,11 +69,7 @@ fi
   cat out/plugins-table.md
   echo "$end"
 } > out/plugins-block.md
-awk -v b="$begin" -v e="$end" -v f=out/plugins-block.md '
-  $0 == b { while ((getline l < f) > 0) print l; skip = 1; next }
-  $0 == e { skip = 0; next }
-  !skip { print }' docs/results.md > out/results.md.new
-mv out/results.md.new docs/results.md
+bench/results-block.sh "$begin" "$end" out/plugins-block.md "### Plugin test scenes at equal time"
 
 html() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
 {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The gallery page (docs/gallery/index.html) in headless Chromium: every image loads and
-# the page raises no script error. First the same check on tests/page/broken.html, which
+# The gallery page (docs/gallery/index.html) and the plugin test scenes' page
+# (docs/plugins/index.html) in headless Chromium: every image loads and the pages raise
+# no script error. First the same check on tests/page/broken.html, which
 # has one missing image and one script error, must report both.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,4 +28,14 @@ if ! echo "$r" | grep -q "images=$want broken=0 errors=0"; then
   fail=1
 fi
 [ "$want" -ge 6 ] || { echo "FAIL: only $want images on the page"; fail=1; }
+# The page of haze's own plugin test scenes (bench/plugins.sh), the same way.
+page=../../docs/plugins/index.html
+want=$(grep -o '<img ' "$root/docs/plugins/index.html" | wc -l)
+r=$(check "$page")
+echo "plugins/index.html ($want <img> tags): $r"
+if ! echo "$r" | grep -q "images=$want broken=0 errors=0"; then
+  echo "FAIL: the plugin page has broken images or script errors"
+  fail=1
+fi
+[ "$want" -ge 6 ] || { echo "FAIL: only $want images on the plugin page"; fail=1; }
 exit $fail
