@@ -34,7 +34,7 @@ TEST_F(LoaderTest, UnknownAndUnsupportedPluginTypes) {
   expectBodyError("<bsdf type=\"difuse\"/>", "difuse", {"unknown bsdf type 'difuse'", "'diffuse'"});
   expectBodyError("<bsdf type=\"roughcoating\"/>", "rough",
                   {"unsupported bsdf type 'roughcoating'", "roughconductor"});
-  expectBodyError("<shape type=\"shapegroup\"/>", "shapegroup", {"unsupported shape type"});
+  expectBodyError("<shape type=\"heightfield\"/>", "heightfield", {"unsupported shape type"});
   expectBodyError("<sensor type=\"telecentric\"/>", "telecentric", {"unsupported sensor type"});
   expectBodyError("<emitter type=\"sunsky\"/>", "sunsky", {"unsupported emitter type"});
   expectBodyError("<medium type=\"heterogeneous\"/>", "hetero",

@@ -72,10 +72,16 @@ TriangleMesh loadMeshFile(const PluginSpec& s) {
 
 const std::vector<Registration>& Builder::shapeTypes() {
   static const std::vector<Registration> r = {
-      {"obj", &Builder::buildMeshFile},        {"ply", &Builder::buildMeshFile},
-      {"serialized", &Builder::buildMeshFile}, {"rectangle", &Builder::buildRectangle},
-      {"cube", &Builder::buildCube},           {"disk", &Builder::buildDisk},
-      {"cylinder", &Builder::buildCylinder},   {"sphere", &Builder::buildSphere},
+      {"obj", &Builder::buildMeshFile},
+      {"ply", &Builder::buildMeshFile},
+      {"serialized", &Builder::buildMeshFile},
+      {"rectangle", &Builder::buildRectangle},
+      {"cube", &Builder::buildCube},
+      {"disk", &Builder::buildDisk},
+      {"cylinder", &Builder::buildCylinder},
+      {"sphere", &Builder::buildSphere},
+      {"shapegroup", &Builder::buildShapeGroup},
+      {"instance", &Builder::buildInstance},
   };
   return r;
 }
@@ -97,6 +103,50 @@ void Builder::buildSphere(PluginSpec& s, Object& o) {
   shape.radius = radius * scale;
   shape.flipNormals = flip;
   finishShape(s, o, std::move(shape));
+}
+
+// A group of shapes that instances place; none of them may emit or carry a sensor.
+void Builder::buildShapeGroup(PluginSpec& s, Object& o) {
+  std::vector<Child*> shapes = takeChildren(s, "shape");
+  if (shapes.empty()) throwInput(s.loc, "<shape type=\"shapegroup\"> holds no shape");
+  for (Child* c : shapes) {
+    const Object& child = *c->obj;
+    if (child.type == "shapegroup" || child.type == "instance")
+      throwInput(c->loc, "a shapegroup cannot hold a {} (as in Mitsuba)", child.type);
+    if (child.shapeEmitter || child.shapeSensor)
+      throwInput(c->loc, "a shape in a shapegroup cannot carry an {} (as in Mitsuba)",
+                 child.shapeEmitter ? "emitter" : "sensor");
+    o.groupShapes.push_back(*child.shape);
+  }
+}
+
+// Copies of a shapegroup's shapes placed by toWorld (flattened: each instance's
+// triangles are stored).
+void Builder::buildInstance(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  Child* g = takeOne(s, "shape");
+  if (!g || g->obj->type != "shapegroup")
+    throwInput(g ? g->loc : s.loc,
+               "<shape type=\"instance\"> needs one shapegroup (a <ref> to it){}",
+               g ? fmt::format(", not a '{}' shape", g->obj->type) : "");
+  Transform toWorld = p.getTransform("toWorld", Transform());
+  float scale = similarityScale(toWorld);
+  for (Shape sh : g->obj->groupShapes) {
+    if (sh.kind == Shape::Kind::Sphere) {
+      if (scale <= 0)
+        p.fail("toWorld",
+               "must be a similarity (uniform scale, rotation, translation): the group holds "
+               "a sphere");
+      sh.center = toWorld.point(sh.center);
+      sh.radius *= scale;
+    } else {
+      sh.mesh.applyTransform(toWorld);
+      std::string bad = sh.mesh.validate();
+      if (!bad.empty()) throwInput(s.loc, "<shape type=\"instance\">: after toWorld, {}", bad);
+    }
+    sh.id = s.id;
+    o.groupShapes.push_back(std::move(sh));
+  }
 }
 
 // obj, ply and serialized (the type decides the reader).

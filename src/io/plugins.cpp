@@ -309,7 +309,12 @@ void Builder::buildHomogeneous(PluginSpec& s, Object& o) {
 
 void Builder::addToScene(const std::shared_ptr<Object>& o) {
   const std::string& e = o->element;
-  if (e == "shape") {
+  if (e == "shape" && o->type == "shapegroup") {
+    // Declared for instances; its shapes are not in the scene themselves.
+  } else if (e == "shape" && o->type == "instance") {
+    for (Shape& sh : o->groupShapes) scene_.shapes.push_back(std::move(sh));
+    o->groupShapes.clear();
+  } else if (e == "shape") {
     size_t index = scene_.shapes.size();
     scene_.shapes.push_back(std::move(*o->shape));
     o->shape.reset();

@@ -28,6 +28,7 @@ struct Object {
   bool areaEmitter = false;                // emitter type="area": waits for its shape
   Color radiance;                          // area emitter
   std::optional<Shape> shape;              // shape, until added to the scene
+  std::vector<Shape> groupShapes;          // shapegroup: its shapes; instance: their copies
   std::shared_ptr<Object> shapeEmitter;    // shape: its area emitter, if any
   std::shared_ptr<Object> shapeSensor;     // shape: its irradiance meter, if any
   std::optional<Camera> camera;            // sensor
@@ -159,6 +160,8 @@ class Builder {
   void buildDisk(PluginSpec& s, Object& o);
   void buildCylinder(PluginSpec& s, Object& o);
   void buildSphere(PluginSpec& s, Object& o);
+  void buildShapeGroup(PluginSpec& s, Object& o);
+  void buildInstance(PluginSpec& s, Object& o);
   void finishMesh(PluginSpec& s, Object& o, TriangleMesh mesh);
   void finishShape(PluginSpec& s, Object& o, Shape shape);
   // Emitters: each type's light, then the medium it sits in (finishEmitter).

@@ -274,7 +274,13 @@ std::vector<PluginInfo> makeTable() {
            {used("p0", "point", "0, 0, 0", "start of the axis"),
             used("p1", "point", "0, 0, 1", "end of the axis, != p0"),
             used("radius", "float", "1", "radius, > 0; an open tube (no end caps)")}));
-  unsupported("shape", {"shapegroup", "instance", "hair", "heightfield"}, "issue 14");
+  add("shape", "shapegroup", {child("shape", "shape", "the shapes the group holds (no emitters)")},
+      S::Supported, "placed only by instances");
+  add("shape", "instance",
+      {used("toWorld", "transform", "identity", "places the group's shapes"),
+       child("shapegroup", "shape", "the shapegroup (a <ref> to it)")},
+      S::Supported, "flattened: each instance's triangles are stored");
+  unsupported("shape", {"hair", "heightfield", "sdfgrid", "bsplinecurve", "linearcurve"}, "");
 
   // --- texture ---
   add("texture", "bitmap",
