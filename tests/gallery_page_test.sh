@@ -19,23 +19,19 @@ if ! echo "$r" | grep -q "images=2 broken=1 errors=1"; then
   echo "FAIL: the check did not see broken.html's missing image and script error"
   fail=1
 fi
-page=../../docs/gallery/index.html
-want=$(grep -o '<img ' "$root/docs/gallery/index.html" | wc -l)
-r=$(check "$page")
-echo "index.html ($want <img> tags): $r"
-if ! echo "$r" | grep -q "images=$want broken=0 errors=0"; then
-  echo "FAIL: the gallery page has broken images or script errors"
-  fail=1
-fi
-[ "$want" -ge 6 ] || { echo "FAIL: only $want images on the page"; fail=1; }
-# The page of haze's own plugin test scenes (bench/plugins.sh), the same way.
-page=../../docs/plugins/index.html
-want=$(grep -o '<img ' "$root/docs/plugins/index.html" | wc -l)
-r=$(check "$page")
-echo "plugins/index.html ($want <img> tags): $r"
-if ! echo "$r" | grep -q "images=$want broken=0 errors=0"; then
-  echo "FAIL: the plugin page has broken images or script errors"
-  fail=1
-fi
-[ "$want" -ge 6 ] || { echo "FAIL: only $want images on the plugin page"; fail=1; }
+# A page of docs/: every <img> loads, no script error, at least 6 images.
+checkDoc() {  # path under docs/, what to call it
+  local want r
+  want=$(grep -o '<img ' "$root/docs/$1" | wc -l)
+  r=$(check "../../docs/$1")
+  echo "$1 ($want <img> tags): $r"
+  if ! echo "$r" | grep -q "images=$want broken=0 errors=0"; then
+    echo "FAIL: $2 has broken images or script errors"
+    fail=1
+  fi
+  [ "$want" -ge 6 ] || { echo "FAIL: only $want images on $2"; fail=1; }
+}
+checkDoc gallery/index.html "the gallery page"
+# The page of haze's own plugin test scenes (bench/plugins.sh).
+checkDoc plugins/index.html "the plugin page"
 exit $fail
