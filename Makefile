@@ -49,8 +49,11 @@ endif
 # beam query structures, the fuzz regressions. (`make test SANITIZE=address,undefined`
 # runs everything.)
 SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable|Serialized|Envmap
+# ...but not the convergence tests those names also match (the photon mapper's against
+# volpath, a BSDF's statistics): no untrusted input, and minutes under ASan.
+SAN_EXCLUDE ?= PhotonMapper\.|PhotonMapped|RoughDiffuse
 test-sanitizers:
-	$(MAKE) test SANITIZE=address,undefined CI= CTEST_ARGS="-R '$(SAN_TESTS)'"
+	$(MAKE) test SANITIZE=address,undefined CI= CTEST_ARGS="-R '$(SAN_TESTS)' -E '$(SAN_EXCLUDE)'"
 
 bench: build
 	./$(BUILD)/bench/haze_bench
