@@ -27,8 +27,8 @@ Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, c
 }
 
 Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const BSDFContext& ctx,
-                              const SurfaceHit& hit, const Frame& frame, const Vec3& wo, int k, float maxRadius2,
-                              KnnResult& scratch) {
+                              const SurfaceHit& hit, const Frame& frame, const Vec3& wo, int k,
+                              float maxRadius2, KnnResult& scratch) {
   if (map.empty()) return Color(0.0f);
   map.knn(hit.p, k, maxRadius2, scratch);
   if (scratch.neighbors.empty() || !(scratch.radius2 < kInfinity)) return Color(0.0f);
