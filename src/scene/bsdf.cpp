@@ -111,16 +111,7 @@ PlasticBSDF::PlasticBSDF(float eta, const SpectrumParam& diffuse, const Spectrum
                          bool nonlinear)
     : eta_(eta), diffuse_(diffuse), specular_(specular), nonlinear_(nonlinear) {
   fdrInt_ = fresnelDiffuseReflectance(1.0f / eta_);
-  // Textures weigh the lobes by their averages, as Mitsuba's.
-  float sLum = specular_.average().luminance(), dLum = diffuse_.average().luminance();
-  specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
-}
-
-Color PlasticBSDF::diffuseScaled(Vec2 uv) const {
-  Color d = diffuse_.at(uv), out;
-  for (int c = 0; c < 3; ++c)
-    out[c] = nonlinear_ ? d[c] / (1.0f - d[c] * fdrInt_) : d[c] / (1.0f - fdrInt_);
-  return out;
+  specWeight_ = plasticSpecularWeight(specular_, diffuse_);
 }
 
 float PlasticBSDF::specularProbability(float Fi) const {
@@ -131,7 +122,8 @@ float PlasticBSDF::specularProbability(float Fi) const {
 Color PlasticBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0 || !ctx.wants(kDiffuseLobe)) return Color(0.0f);
   float Fo = fresnelDielectric(wo.z, eta_), Fi = fresnelDielectric(wi.z, eta_);
-  return diffuseScaled(ctx.uv) * (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
+  return plasticBase(diffuse_.at(ctx.uv), fdrInt_, nonlinear_) *
+         (kInvPi * wi.z * (1.0f - Fi) * (1.0f - Fo) / (eta_ * eta_));
 }
 
 float PlasticBSDF::pdf(const Vec3& wo, const Vec3& wi, const BSDFContext& ctx) const {

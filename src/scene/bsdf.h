@@ -132,6 +132,25 @@ class ConductorBSDF final : public SpecularBSDF {
   bool mirror_;
 };
 
+// A plastic base's albedo d divided by what the coating's internal reflections keep,
+// 1 - F_dr (linear) or 1 - d F_dr (nonlinear: the base darkens where light returns to it),
+// Weidlich & Wilkie 2007; F_dr is the coating's internal diffuse reflectance. Shared by
+// the smooth and the rough plastic.
+inline Color plasticBase(const Color& d, float fdrInt, bool nonlinear) {
+  Color out;
+  for (int c = 0; c < 3; ++c)
+    out[c] = nonlinear ? d[c] / (1.0f - d[c] * fdrInt) : d[c] / (1.0f - fdrInt);
+  return out;
+}
+
+// The share of a plastic's samples given to its coating, before Fresnel: the luminance
+// of the specular factor against the diffuse one's (textures by their averages, as
+// Mitsuba's).
+inline float plasticSpecularWeight(const SpectrumParam& specular, const SpectrumParam& diffuse) {
+  float s = specular.average().luminance(), d = diffuse.average().luminance();
+  return s + d > 0 ? s / (s + d) : 0.5f;
+}
+
 // Smooth plastic: a dielectric coating over a diffuse base, with the base's internal
 // scattering accounted for as in Weidlich & Wilkie 2007 / Mitsuba's smooth plastic.
 class PlasticBSDF final : public BSDF {
@@ -147,8 +166,6 @@ class PlasticBSDF final : public BSDF {
 
  private:
   float specularProbability(float fresnelI) const;
-  // The base's albedo at uv divided by what the coating's internal reflections keep.
-  Color diffuseScaled(Vec2 uv) const;
   float eta_, fdrInt_, specWeight_;
   SpectrumParam diffuse_, specular_;
   bool nonlinear_;

@@ -60,9 +60,7 @@ RoughPlasticBSDF::RoughPlasticBSDF(const MicrofacetDistribution& dist, float eta
   // The fraction of the base's diffuse light the coating sends back down: 1 - the
   // internal interface's diffuse transmittance (Weidlich & Wilkie 2007, section 3).
   fdrInt_ = 1.0f - RoughTransmittance(dist, 1.0f / eta).diffuse();
-  // Textures weigh the lobes by their averages, as Mitsuba's.
-  float sLum = specular_.average().luminance(), dLum = diffuse_.average().luminance();
-  specWeight_ = sLum + dLum > 0 ? sLum / (sLum + dLum) : 0.5f;
+  specWeight_ = plasticSpecularWeight(specular_, diffuse_);
 }
 
 float RoughPlasticBSDF::glossyProbability(float cosThetaO) const {
@@ -84,10 +82,7 @@ Color RoughPlasticBSDF::eval(const Vec3& wo, const Vec3& wi, const BSDFContext& 
     // The base's light leaves through the coating: T(wi) T(wo) / eta^2 (the radiance
     // spreads over the larger outside solid angle).
     float t = external_.eval(wi.z) * external_.eval(wo.z) / (eta_ * eta_);
-    Color d = diffuse_.at(ctx.uv), scaled;
-    for (int c = 0; c < 3; ++c)
-      scaled[c] = nonlinear_ ? d[c] / (1.0f - d[c] * fdrInt_) : d[c] / (1.0f - fdrInt_);
-    f += scaled * (kInvPi * wi.z * t);
+    f += plasticBase(diffuse_.at(ctx.uv), fdrInt_, nonlinear_) * (kInvPi * wi.z * t);
   }
   return f;
 }
