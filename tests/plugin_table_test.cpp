@@ -101,7 +101,7 @@ TEST(PluginTable, SceneFormatDocumentCarriesTheTable) {
   ASSERT_NE(a, std::string::npos);
   ASSERT_NE(b, std::string::npos);
   EXPECT_EQ(doc.substr(a + begin.size(), b - a - begin.size()), r.out)
-      << "run: build/haze plugins --markdown, and paste it between the markers";
+      << "run tools/update-scene-format.py";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/log.h"
 #include "core/sampling.h"
 #include "integrators/direct_light.h"
 
@@ -12,6 +13,16 @@ VolPathIntegrator::VolPathIntegrator(const Properties& props) {
   rrDepth_ = props.getIntInRange("rrDepth", 5, 1, 1 << 20);
   hideEmitters_ = props.getBool("hideEmitters", false);
   props.checkAllUsed();
+}
+
+void VolPathIntegrator::beginPass(const Scene& scene, int pass, uint64_t) {
+  if (pass != 0) return;
+  for (const auto& light : scene.lights)
+    if (!light->sampledDirectly())
+      logWarning(
+          fmt::format("volpath cannot reach the light '{}' ({}): it adds nothing to the "
+                      "image; the photon mapper renders it",
+                      light->id.empty() ? "unnamed" : light->id, light->describe()));
 }
 
 std::vector<std::pair<std::string, std::string>> VolPathIntegrator::parameters() const {

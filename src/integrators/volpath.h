@@ -13,6 +13,8 @@ class VolPathIntegrator final : public Integrator {
   explicit VolPathIntegrator(const Properties& props);
   Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
   std::string name() const override { return "volpath"; }
+  // Warns, once, of lights no path of volpath's reaches (collimated beams).
+  void beginPass(const Scene& scene, int pass, uint64_t seed) override;
   std::vector<std::pair<std::string, std::string>> parameters() const override;
   // pathsCut: paths stopped at the 100000-vertex cap (never, with roulette).
   std::vector<std::pair<std::string, double>> statistics() const override;

@@ -15,6 +15,7 @@ const std::vector<Registration>& Builder::emitterTypes() {
       {"constant", &Builder::buildConstant},
       {"envmap", &Builder::buildEnvmap},
       {"area", &Builder::buildArea},
+      {"collimated", &Builder::buildCollimated},
   };
   return r;
 }
@@ -59,6 +60,16 @@ void Builder::buildConstant(PluginSpec& s, Object& o) {
 
 void Builder::buildEnvmap(PluginSpec& s, Object& o) {
   finishEmitter(s, o, buildEnvironmentMap(s.params.props));
+}
+
+void Builder::buildCollimated(PluginSpec& s, Object& o) {
+  const Properties& p = s.params.props;
+  Transform toWorld = p.getTransform("toWorld", Transform());
+  if (hasScale(toWorld))
+    p.fail("toWorld", "must not contain a scale factor for a collimated beam (as in Mitsuba)");
+  Ray beam{toWorld.point({0, 0, 0}), normalize(toWorld.vector({0, 0, 1}))};
+  finishEmitter(
+      s, o, std::make_shared<CollimatedLight>(beam, p.getNonNegativeColor("power", Color(1.0f))));
 }
 
 void Builder::buildArea(PluginSpec& s, Object& o) {

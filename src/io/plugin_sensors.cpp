@@ -13,16 +13,6 @@ namespace {
 constexpr int kMaxFilmSide = 16384;
 constexpr long long kMaxFilmPixels = 1LL << 26;
 
-// Mitsuba forbids scale in a perspective camera's toWorld (mirroring is allowed).
-bool hasScale(const Transform& t) {
-  for (int j = 0; j < 3; ++j) {
-    double l2 = 0;
-    for (int i = 0; i < 3; ++i) l2 += t.matrix().m[i][j] * t.matrix().m[i][j];
-    if (std::abs(std::sqrt(l2) - 1.0) > 1e-3) return true;
-  }
-  return false;
-}
-
 // Mitsuba's focalLength: "NNmm" of 35 mm film, i.e. a diagonal field of view over the
 // 36 x 24 mm frame's diagonal.
 float focalLengthToDiagonalFov(const Properties& p) {

@@ -30,6 +30,15 @@ std::string childDesc(const Child& c) {
 
 }  // namespace
 
+bool hasScale(const Transform& t) {
+  for (int j = 0; j < 3; ++j) {
+    double l2 = 0;
+    for (int i = 0; i < 3; ++i) l2 += t.matrix().m[i][j] * t.matrix().m[i][j];
+    if (std::abs(std::sqrt(l2) - 1.0) > 1e-3) return true;
+  }
+  return false;
+}
+
 const std::vector<std::string>& pluginElements() {
   static const std::vector<std::string> names = {"bsdf",    "shape",      "medium",  "phase",
                                                  "emitter", "sensor",     "film",    "rfilter",

@@ -71,6 +71,9 @@ Child* takeOne(PluginSpec& s, const std::string& element);
 // An index of refraction given as a number (<float>, or a numeric <string>) or as a
 // material name from Mitsuba's table.
 float getIOR(const xml::Params& p, const std::string& name, const std::string& def);
+// Whether a transform scales (a column of its 3x3 part is not of unit length; mirroring
+// is no scale). Mitsuba forbids scale in cameras' and beams' toWorld.
+bool hasScale(const Transform& t);
 // A colour parameter with every channel in [lo, hi].
 Color getColorInRange(const Properties& p, const std::string& name, const Color& def, float lo,
                       float hi);
@@ -170,6 +173,7 @@ class Builder {
   void buildDirectional(PluginSpec& s, Object& o);
   void buildConstant(PluginSpec& s, Object& o);
   void buildEnvmap(PluginSpec& s, Object& o);
+  void buildCollimated(PluginSpec& s, Object& o);
   void buildArea(PluginSpec& s, Object& o);
   void finishEmitter(PluginSpec& s, Object& o, std::shared_ptr<Light> light);
   void buildSensor(PluginSpec& s, Object& o);

@@ -59,6 +59,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
     ray.o += es.n * (side * rayEpsilon(ray.o));
   }
   const Medium* medium = light.medium;
+  const bool direct = light.sampledDirectly();  // unscattered light comes from sampleLi
   const bool wantGlobal = settings.wanted[kGlobalMap] > 0;
   const bool wantCaustic = settings.wanted[kCausticMap] > 0;
   const bool wantVolume = settings.wanted[kVolumeMap] > 0;
@@ -82,7 +83,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
         // Stored power: throughput before the collision times the collision weight.
         Color stored = beta * ms.weight;
         if (wantVolume && depthAllows(depth, settings.maxDepth) &&
-            !(settings.skipDirectVolume && depth == 0))
+            !(settings.skipDirectVolume && depth == 0 && direct))
           out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth);
         ++depth;
         allSpecular = false;
@@ -106,8 +107,8 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
         continue;
       }
       Vec3 wo = -ray.d;  // toward where the photon came from
-      if (bsdf->hasDiffuse() && depth > 0 && depthAllows(depth, settings.maxDepth)) {
-        // Direct photons are left out: the renderer samples direct light.
+      if (bsdf->hasDiffuse() && (depth > 0 || !direct) && depthAllows(depth, settings.maxDepth)) {
+        // Direct photons are left out where the renderer samples direct light.
         if (allSpecular) {
           if (wantCaustic) out.photons[kCausticMap].emplace_back(hit.p, wo, beta, depth);
         } else if (wantGlobal) {

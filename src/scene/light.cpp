@@ -110,6 +110,18 @@ std::string DirectionalLight::describe() const {
   return "directional direction=" + vecStr(d_) + " irradiance=" + colorStr(E_);
 }
 
+// --- collimated beam ---
+LightSample CollimatedLight::sampleLi(const Vec3&, Vec2, float) const {
+  return {};  // pdf 0: no point off the beam receives its light directly
+}
+EmissionSample CollimatedLight::sampleEmission(Vec2, Vec2, float) const {
+  return {beam_, P_};  // every photon leaves along the beam with the whole power
+}
+std::string CollimatedLight::describe() const {
+  return "collimated origin=" + vecStr(beam_.o) + " direction=" + vecStr(beam_.d) +
+         " power=" + colorStr(P_);
+}
+
 // --- constant environment ---
 LightSample ConstantEnvironment::sampleLi(const Vec3&, Vec2 u, float) const {
   LightSample s;

@@ -46,6 +46,9 @@ class Light {
   virtual Color power() const = 0;
   virtual bool isDelta() const = 0;
   virtual bool isInfinite() const { return false; }
+  // Whether sampleLi can reach the light. One it cannot (a collimated beam) reaches the
+  // image only through photons, so the photon tracer stores its unscattered photons too.
+  virtual bool sampledDirectly() const { return true; }
   virtual void preprocess(const Bounds3& sceneBounds) { (void)sceneBounds; }
   virtual std::string describe() const = 0;
 
@@ -105,6 +108,24 @@ class DirectionalLight final : public Light {
   Color E_;
   Vec3 center_;
   float radius_ = 1;
+};
+
+// A collimated beam (Mitsuba's collimated): flux `power` along one ray, the limit of a
+// spot light as its cone closes. Its position and direction are both deltas, so neither
+// next-event estimation nor a camera path reaches it: only photons carry its light.
+class CollimatedLight final : public Light {
+ public:
+  CollimatedLight(const Ray& beam, const Color& power) : beam_(beam), P_(power) {}
+  LightSample sampleLi(const Vec3& ref, Vec2 u, float uSel) const override;
+  EmissionSample sampleEmission(Vec2 uPos, Vec2 uDir, float uSel) const override;
+  Color power() const override { return P_; }
+  bool isDelta() const override { return true; }
+  bool sampledDirectly() const override { return false; }
+  std::string describe() const override;
+
+ private:
+  Ray beam_;
+  Color P_;
 };
 
 class ConstantEnvironment final : public Light {

@@ -270,8 +270,14 @@ std::vector<PluginInfo> makeTable() {
             refused("bitmap", "data", "Mitsuba's in-memory image from another plugin"),
             refused("intensityScale", "float", "renamed 'scale' (Mitsuba 0.6 refuses it too)"),
             m3ignored("mis_compensation", "boolean", "haze samples by luminance; same image")}));
-  b.unsupported("emitter", {"sunsky", "sky", "sun", "collimated", "projector", "distant"},
-                "issue 14");
+  b.add("emitter", "collimated",
+        join(emitterCommon(), {used("power", "spectrum", "1", "flux along the beam, >= 0"),
+                               used("toWorld", "transform", "identity",
+                                    "the beam: from toWorld's origin along its +z (no scale)")}),
+        S::Supported,
+        "reaches the image only through photons: black with volpath (as in Mitsuba's path "
+        "tracers)");
+  b.unsupported("emitter", {"sunsky", "sky", "sun", "projector", "distant"}, "issue 14");
 
   addSensorsAndIntegrators(b);
   return t;
