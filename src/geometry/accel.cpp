@@ -1,6 +1,7 @@
 #include "geometry/accel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace haze {
@@ -111,6 +112,37 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
     hit.uv = {u, v};
   }
   return true;
+}
+
+SurfaceDerivatives surfaceDerivatives(const SurfaceHit& hit) {
+  const Shape& s = *hit.shape;
+  const Frame fallback(hit.ng);
+  if (s.kind == Shape::Kind::Sphere) {
+    // p = c + r (sin t cos f, sin t sin f, cos t) with u = f / 2 pi, v = t / pi.
+    Vec3 d = hit.p - s.center;
+    float rxy = std::sqrt(d.x * d.x + d.y * d.y);
+    if (!(rxy > 1e-6f * s.radius)) return {fallback.s, fallback.t};
+    Vec3 dpdu = Vec3(-d.y, d.x, 0.0f) * (2.0f * kPi);
+    Vec3 dpdv = Vec3(d.z * d.x / rxy, d.z * d.y / rxy, -rxy) * kPi;
+    return {dpdu, dpdv};
+  }
+  const uint32_t* idx = &s.mesh.indices[3 * hit.prim];
+  const Vec3 &a = s.mesh.positions[idx[0]], &b = s.mesh.positions[idx[1]],
+             &c = s.mesh.positions[idx[2]];
+  Vec2 ta{0, 0}, tb{1, 0}, tc{0, 1};  // the barycentric uvs intersect() gives without uvs
+  if (!s.mesh.uvs.empty()) {
+    ta = s.mesh.uvs[idx[0]];
+    tb = s.mesh.uvs[idx[1]];
+    tc = s.mesh.uvs[idx[2]];
+  }
+  // p - a = (u - ua) dpdu + (v - va) dpdv at b and c: a 2x2 system.
+  float du1 = tb.x - ta.x, dv1 = tb.y - ta.y, du2 = tc.x - ta.x, dv2 = tc.y - ta.y;
+  float det = du1 * dv2 - dv1 * du2;
+  Vec3 e1 = b - a, e2 = c - a;
+  float scale = std::max(std::abs(du1 * dv2), std::abs(dv1 * du2));
+  if (!(std::abs(det) > 1e-9f * scale) || !(scale > 0)) return {fallback.s, fallback.t};
+  float inv = 1.0f / det;
+  return {(e1 * dv2 - e2 * dv1) * inv, (e2 * du1 - e1 * du2) * inv};
 }
 
 }  // namespace haze

@@ -20,6 +20,15 @@ struct SurfaceHit {
   uint32_t prim = 0;
 };
 
+// The surface's tangents along its (u, v) parametrisation at a hit: a mesh's from its
+// triangle's uvs (its barycentric coordinates when it has none), a sphere's from
+// Mitsuba's (phi / 2 pi, theta / pi). Where the uvs are degenerate, any two tangents
+// orthogonal to ng.
+struct SurfaceDerivatives {
+  Vec3 dpdu, dpdv;
+};
+SurfaceDerivatives surfaceDerivatives(const SurfaceHit& hit);
+
 class Accel {
  public:
   Accel() = default;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "io/plugins.h"
+#include "scene/bump_map.h"
 #include "scene/ior.h"
 #include "scene/mask_bsdf.h"
 #include "scene/rough_bsdfs.h"
@@ -253,6 +254,23 @@ std::shared_ptr<BSDF> mask(PluginSpec& s) {
                                     textureParam(s, "opacity", Color(0.5f), 0, 1));
 }
 
+// bumpmap: one nested BSDF and one displacement texture (of any name), as in Mitsuba.
+std::shared_ptr<BSDF> bumpMap(PluginSpec& s) {
+  std::vector<Child*> inner = takeChildren(s, "bsdf");
+  if (inner.size() != 1)
+    throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
+               "<bsdf type=\"bumpmap\"> takes exactly one bsdf (found {})", inner.size());
+  if (inner[0]->obj->nullBsdf)
+    throwInput(inner[0]->loc, "<bsdf type=\"bumpmap\"> cannot bump a null bsdf");
+  std::vector<Child*> tex = takeChildren(s, "texture");
+  if (tex.size() != 1)
+    throwInput(tex.size() > 1 ? tex[1]->loc : s.loc,
+               "<bsdf type=\"bumpmap\"> takes exactly one displacement texture (found {})",
+               tex.size());
+  float scale = s.params.props.getFloatInRange("scale", 1.0f, -1e6f, 1e6f);
+  return std::make_shared<BumpMapBSDF>(inner[0]->obj->bsdf, tex[0]->obj->texture, scale);
+}
+
 // null: an index-matched boundary, no BSDF at all.
 std::shared_ptr<BSDF> nullBsdf(PluginSpec&) { return nullptr; }
 
@@ -271,6 +289,7 @@ const std::vector<BsdfRegistration>& bsdfRegistry() {
       {"roughplastic", roughPlastic},
       {"twosided", twoSided},
       {"mask", mask},
+      {"bumpmap", bumpMap},
       {"null", nullBsdf},
   };
   return r;

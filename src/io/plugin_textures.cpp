@@ -123,7 +123,7 @@ std::shared_ptr<const Texture> scale(PluginSpec& s) {
     throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
                "<texture type=\"scale\"> scales exactly one texture (found {})", inner.size());
   return std::make_shared<ScaleTexture>(inner[0]->obj->texture,
-                                        p.getNonNegativeColor("scale", Color(1.0f)));
+                                        p.getColor("scale", Color(1.0f)));
 }
 
 }  // namespace

@@ -5,9 +5,12 @@
 #include <cmath>
 
 #include "core/sampling.h"
+#include "geometry/accel.h"
 #include "scene/fresnel.h"
 
 namespace haze {
+
+Vec3 BSDF::shadingNormal(const SurfaceHit& hit) const { return hit.ns; }
 namespace {
 std::string colorStr(const Color& c) { return fmt::format("({}, {}, {})", c.r, c.g, c.b); }
 }  // namespace

@@ -11,6 +11,8 @@
 
 namespace haze {
 
+struct SurfaceHit;
+
 enum class TransportMode { Radiance, Importance };
 
 // The kinds of lobe a BSDF has. The photon mapper stores photons where there is a
@@ -61,6 +63,10 @@ class BSDF {
   bool hasDiffuse() const { return (lobes() & kDiffuseLobe) != 0; }
   // True if some lobe is glossy or delta: camera paths of the photon mapper go on here.
   bool hasSpecular() const { return (lobes() & (kGlossyLobe | kDeltaLobe)) != 0; }
+  // A bump map's shading normal at hit, where perturbsNormal() (Scene::intersect puts it
+  // in hit.ns); the wrappers of a bump map pass the question on.
+  virtual bool perturbsNormal() const { return false; }
+  virtual Vec3 shadingNormal(const SurfaceHit& hit) const;
   virtual std::string describe() const = 0;
   std::string id;
 };
@@ -180,6 +186,8 @@ class TwoSidedBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return inner_->lobes(); }
+  bool perturbsNormal() const override { return inner_->perturbsNormal(); }
+  Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
   std::string describe() const override { return "twosided(" + inner_->describe() + ")"; }
 
  private:

@@ -18,6 +18,8 @@ class MaskBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return inner_->lobes() | kDeltaLobe; }
+  bool perturbsNormal() const override { return inner_->perturbsNormal(); }
+  Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
   std::string describe() const override;
 
  private:

@@ -171,7 +171,9 @@ std::vector<PluginInfo> makeTable() {
       "texture",
       {"gridtexture", "curvature", "vertexcolors", "wireframe", "mesh_attribute", "volume"}, "");
   b.add("texture", "scale",
-        {used("scale", "spectrum", "1", "factor on the nested texture, >= 0"),
+        {used("scale", "spectrum", "1",
+              "factor on the nested texture (the parameter it drives checks the range: a bump "
+              "map's may be negative)"),
          child("texture", "texture", "the texture scaled")});
 
   // --- medium, volume, phase ---

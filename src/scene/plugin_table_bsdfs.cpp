@@ -91,9 +91,15 @@ void addBsdfs(TableBuilder& b) {
         join(bsdfCommon(), {used("opacity", "spectrum or texture", "0.5",
                                  "in [0, 1]: where 0 the surface lets light straight through"),
                             child("bsdf", "bsdf", "the BSDF seen where the surface is opaque")}));
+  b.add("bsdf", "bumpmap",
+        {child("bsdf", "bsdf", "the BSDF seen through the bumped normal"),
+         child("(any)", "texture",
+               "the displacement: its luminance's gradient tilts the shading normal"),
+         m3used("scale", "float", "1", "Mitsuba 3: factor on the displacement")},
+        S::Supported, "Blinn's normal from the texture's central differences in uv");
   b.add("bsdf", "null", bsdfCommon(), S::Supported, "an index-matched boundary (of a medium)");
   b.unsupported("bsdf",
-                {"coating", "roughcoating", "bumpmap", "normalmap", "phong", "ward", "mixturebsdf",
+                {"coating", "roughcoating", "normalmap", "phong", "ward", "mixturebsdf",
                  "blendbsdf", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
                 "issue 14");
 }

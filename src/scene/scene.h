@@ -35,7 +35,13 @@ class Scene {
   void finalize();
 
   // Closest surface along the ray, or none.
-  bool intersect(const Ray& ray, SurfaceHit& hit) const { return accel.intersect(ray, hit); }
+  // The closest hit, with the shading normal its BSDF gives (a bump map's).
+  bool intersect(const Ray& ray, SurfaceHit& hit) const {
+    if (!accel.intersect(ray, hit)) return false;
+    const BSDF* b = hit.shape->bsdf;
+    if (b && b->perturbsNormal()) hit.ns = b->shadingNormal(hit);
+    return true;
+  }
 
   // Transmittance from p toward direction d over distance dist (kInfinity: to
   // infinity), starting in medium m; passes through null (index-matched) boundaries,

@@ -1,0 +1,169 @@
+// Bump mapping (scene/bump_map.h): the surface tangents it needs (geometry/accel.h), the
+// tilted normal against Blinn's closed form on a ramp, invariance to a constant
+// displacement, the wrappers, the loader's checks, and a bumped floor's radiance.
+#include "scene/bump_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrators/render.h"
+#include "integrators/volpath.h"
+#include "io/image_io.h"
+#include "loader_fixture.h"
+
+namespace haze {
+namespace {
+
+using test::LoaderTest;
+
+class BumpMap : public LoaderTest {
+ protected:
+  // A 2x1 linear ramp, 0 then 1, read bilinearly with clamping: D(u) = 2 (u - 1/4) on
+  // [1/4, 3/4] (between the texel centres), constant outside.
+  void writeRamp() {
+    Image img;
+    img.width = 2;
+    img.height = 1;
+    img.pixels = {Color(0.0f), Color(1.0f)};
+    writeImage((dir_ / "ramp.exr").string(), img);
+  }
+  // A floor rectangle ([-1, 1]^2 at z = 0, u along x) with `bsdf`, seen from above,
+  // lit straight down by a directional light of irradiance 1.
+  std::string floor(const std::string& bsdf) {
+    return scene(R"(<sensor type="orthographic">
+  <transform name="toWorld"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
+    <rfilter type="box"/></film></sensor>
+<emitter type="directional"><vector name="direction" value="0, 0, -1"/></emitter>
+<shape type="rectangle">)" +
+                 bsdf + "</shape>");
+  }
+  static std::string rampBump(const std::string& inner, float scale) {
+    return fmt::format(R"(<bsdf type="bumpmap">{}
+  <texture type="scale"><float name="scale" value="{}"/>
+    <texture type="bitmap"><string name="filename" value="ramp.exr"/>
+      <string name="wrapMode" value="clamp"/></texture></texture></bsdf>)",
+                       inner, scale);
+  }
+  static Vec3 normalAt(const Scene& s, float x, float y) {
+    SurfaceHit hit;
+    EXPECT_TRUE(s.intersect({{x, y, 1}, {0, 0, -1}}, hit));
+    return hit.ns;
+  }
+};
+
+TEST(SurfaceDerivatives, MeshAndSphereTangentsFollowTheUVs) {
+  // A triangle with arbitrary uvs: a + (u - ua) dpdu + (v - va) dpdv gives b and c.
+  Shape tri;
+  tri.mesh.positions = {{0, 0, 0}, {2, 0.5f, 0.1f}, {0.3f, 1.5f, -0.2f}};
+  tri.mesh.uvs = {{0.1f, 0.2f}, {0.7f, 0.1f}, {0.3f, 0.9f}};
+  tri.mesh.indices = {0, 1, 2};
+  SurfaceHit hit;
+  hit.shape = &tri;
+  hit.ng = normalize(cross(tri.mesh.positions[1], tri.mesh.positions[2]));
+  SurfaceDerivatives d = surfaceDerivatives(hit);
+  for (int k = 1; k < 3; ++k) {
+    Vec2 duv{tri.mesh.uvs[k].x - tri.mesh.uvs[0].x, tri.mesh.uvs[k].y - tri.mesh.uvs[0].y};
+    Vec3 p = d.dpdu * duv.x + d.dpdv * duv.y;
+    EXPECT_LT(length(p - tri.mesh.positions[k]), 1e-5f) << k;
+  }
+  // Degenerate uvs: two tangents orthogonal to ng.
+  tri.mesh.uvs = {{0.5f, 0.5f}, {0.5f, 0.5f}, {0.5f, 0.5f}};
+  d = surfaceDerivatives(hit);
+  EXPECT_LT(std::abs(dot(d.dpdu, hit.ng)) + std::abs(dot(d.dpdv, hit.ng)), 1e-5f);
+  EXPECT_GT(length(cross(d.dpdu, d.dpdv)), 0.5f);
+  // A sphere: central differences of Mitsuba's (u, v) parametrisation.
+  Shape sph;
+  sph.kind = Shape::Kind::Sphere;
+  sph.center = Vec3(1, 2, 3);
+  sph.radius = 1.5f;
+  auto at = [&](double u, double v) {
+    double ph = 2 * M_PI * u, th = M_PI * v;
+    return Vec3(float(1 + 1.5 * std::sin(th) * std::cos(ph)),
+                float(2 + 1.5 * std::sin(th) * std::sin(ph)), float(3 + 1.5 * std::cos(th)));
+  };
+  for (Vec2 uv : {Vec2{0.1f, 0.3f}, Vec2{0.6f, 0.8f}, Vec2{0.9f, 0.45f}}) {
+    SurfaceHit h;
+    h.shape = &sph;
+    h.p = at(uv.x, uv.y);
+    h.ng = normalize(h.p - sph.center);
+    d = surfaceDerivatives(h);
+    const double e = 1e-3;
+    Vec3 du = (at(uv.x + e, uv.y) - at(uv.x - e, uv.y)) / float(2 * e);
+    Vec3 dv = (at(uv.x, uv.y + e) - at(uv.x, uv.y - e)) / float(2 * e);
+    EXPECT_LT(length(d.dpdu - du), 1e-3f * length(du));
+    EXPECT_LT(length(d.dpdv - dv), 1e-3f * length(dv));
+  }
+}
+
+TEST_F(BumpMap, RampTiltsTheNormalAsBlinnsFormulaSays) {
+  writeRamp();
+  // On the ramp (x in (-1/2, 1/2)): D = 3 * 2 (u - 1/4) with dp/du = (2, 0, 0), so the
+  // displaced surface's tangents are (2, 0, 6) and (0, 2, 0): n = (-3, 0, 1) / sqrt(10).
+  auto s = loadScene(floor(rampBump("<bsdf type=\"diffuse\"/>", 3)));
+  const Vec3 want = normalize(Vec3(-3, 0, 1));
+  for (float x : {-0.3f, 0.0f, 0.35f})
+    for (float y : {-0.7f, 0.2f}) EXPECT_LT(length(normalAt(*s, x, y) - want), 1e-3f) << x;
+  // Where the clamped ramp is flat, and under a constant displacement, nothing tilts.
+  EXPECT_LT(length(normalAt(*s, -0.8f, 0.1f) - Vec3(0, 0, 1)), 1e-5f);
+  EXPECT_LT(length(normalAt(*s, 0.8f, 0.1f) - Vec3(0, 0, 1)), 1e-5f);
+  auto flat = loadScene(floor(R"(<bsdf type="bumpmap"><bsdf type="diffuse"/>
+  <texture type="checkerboard"><rgb name="color0" value="0.7"/><rgb name="color1" value="0.7"/>
+  </texture></bsdf>)"));
+  EXPECT_LT(length(normalAt(*flat, 0.1f, 0.2f) - Vec3(0, 0, 1)), 1e-6f);
+  // A negative scale tilts the other way; the wrappers pass the normal on.
+  auto neg = loadScene(floor(rampBump("<bsdf type=\"diffuse\"/>", -3)));
+  EXPECT_LT(length(normalAt(*neg, 0.0f, 0.0f) - normalize(Vec3(3, 0, 1))), 1e-3f);
+  auto wrapped = loadScene(
+      floor("<bsdf type=\"twosided\">" + rampBump("<bsdf type=\"diffuse\"/>", 3) + "</bsdf>"));
+  EXPECT_LT(length(normalAt(*wrapped, 0.0f, 0.0f) - want), 1e-3f);
+}
+
+TEST_F(BumpMap, BumpedFloorReflectsByTheTiltedCosine) {
+  // A diffuse floor (albedo 0.5) lit straight down with irradiance 1: L = 0.5 / pi times
+  // the cosine between the bumped normal and the light, 1 / sqrt(10) on the ramp. The
+  // delta light and nothing else in the scene make each sample exact.
+  writeRamp();
+  auto s = loadScene(floor(rampBump("<bsdf type=\"diffuse\"/>", 3)));
+  Properties vp("integrator", "volpath", {});
+  VolPathIntegrator volpath(vp);
+  Image out = render(*s, volpath, 16, 1);
+  const float onRamp = 0.5f / float(M_PI) / std::sqrt(10.0f), flat = 0.5f / float(M_PI);
+  int checked = 0;
+  for (int py = 0; py < 8; ++py)
+    for (int px = 0; px < 8; ++px) {
+      SurfaceHit hit;
+      ASSERT_TRUE(s->intersect(s->camera->generateRay({px + 0.5f, py + 0.5f}), hit));
+      // Pixels whose footprint (1/4 wide) lies wholly on the ramp or wholly off it.
+      float x = hit.p.x;
+      if (std::abs(x) < 0.5f - 0.125f) {
+        EXPECT_NEAR(out.at(px, py).g, onRamp, 1e-4f) << px << "," << py;
+        ++checked;
+      } else if (std::abs(x) > 0.5f + 0.125f) {
+        EXPECT_NEAR(out.at(px, py).g, flat, 1e-4f) << px << "," << py;
+        ++checked;
+      }
+    }
+  EXPECT_GE(checked, 32);
+}
+
+TEST_F(BumpMap, LoaderChecksItsChildren) {
+  writeRamp();
+  std::string p = floor(R"(<bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>)");
+  expectError(p, lineOf("bumpmap"), {"bumpmap", "displacement texture", "found 0"});
+  p = floor(R"(<bsdf type="bumpmap">
+  <texture type="bitmap"><string name="filename" value="ramp.exr"/></texture></bsdf>)");
+  expectError(p, lineOf("bumpmap"), {"bumpmap", "one bsdf", "found 0"});
+  p = floor(R"(<bsdf type="bumpmap"><bsdf type="null"/>
+  <texture type="bitmap"><string name="filename" value="ramp.exr"/></texture></bsdf>)");
+  expectError(p, lineOf("type=\"null\""), {"null"});
+  // A scale texture may be negative, but a reflectance it drives may not.
+  p = floor(R"(<bsdf type="diffuse"><texture type="scale" name="reflectance">
+  <float name="scale" value="-1"/>
+  <texture type="bitmap"><string name="filename" value="ramp.exr"/></texture></texture></bsdf>)");
+  expectError(p, lineOf("name=\"reflectance\""), {"reflectance", "[0, 1]"});
+}
+
+}  // namespace
+}  // namespace haze
