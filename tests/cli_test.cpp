@@ -287,6 +287,23 @@ TEST(Cli, IntegratorParametersFromTheCommandLine) {
   }
 }
 
+TEST(Cli, SizeReplacesTheFilmsSize) {
+  fs::path scene = fs::path(HAZE_SOURCE_DIR) / "scenes" / "smoky-cornell.xml";
+  fs::path out = tempDir() / "small.exr";
+  Result r = run("render " + scene.string() + " --size 12x7 --spp 1 -q -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  haze::Image img = haze::readImage(out.string());
+  EXPECT_EQ(img.width, 12);
+  EXPECT_EQ(img.height, 7);
+  for (const char* bad : {"12", "0x5", "12x7x", "16385x1", "9000x9000"}) {
+    fs::path o = tempDir() / "bad.exr";
+    r = run("render " + scene.string() + " --spp 1 -q --size " + bad + " -o " + o.string());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(o)) << bad;
+  }
+}
+
 TEST(Cli, SmokeWritesAVolFileOrExitsTwo) {
   fs::path out = tempDir() / "plume.vol";
   Result r = run("smoke " + out.string() + " --res 12 --steps 5");

@@ -58,9 +58,13 @@ void Builder::buildSensor(PluginSpec& s, Object& o) {
   if (Child* sm = takeOne(s, "sampler")) o.sampleCount = sm->obj->sampleCount;
   const Medium* medium = nullptr;
   if (Child* m = takeOne(s, "medium")) medium = m->obj->medium.get();
+  if (filmWidth_ > 0 && !isMeter(s.type)) {
+    o.film.width = filmWidth_;
+    o.film.height = filmHeight_;
+  }
   if (isMeter(s.type)) {
     // A meter measures one value (Mitsuba would write it into every pixel).
-    if (film && (o.film.width > 1 || o.film.height > 1))
+    if (film && filmWidth_ == 0 && (o.film.width > 1 || o.film.height > 1))
       logWarning(
           fmt::format("{}: <sensor type=\"{}\"> measures one value: its {}x{} film is "
                       "rendered as 1x1",

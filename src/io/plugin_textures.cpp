@@ -122,8 +122,7 @@ std::shared_ptr<const Texture> scale(PluginSpec& s) {
   if (inner.size() != 1)
     throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
                "<texture type=\"scale\"> scales exactly one texture (found {})", inner.size());
-  return std::make_shared<ScaleTexture>(inner[0]->obj->texture,
-                                        p.getColor("scale", Color(1.0f)));
+  return std::make_shared<ScaleTexture>(inner[0]->obj->texture, p.getColor("scale", Color(1.0f)));
 }
 
 }  // namespace

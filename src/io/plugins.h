@@ -123,6 +123,11 @@ struct Registration {
 class Builder {
  public:
   explicit Builder(Scene& scene) : scene_(scene) {}
+  // A film size that replaces every film's (0: the scene's own).
+  void overrideFilmSize(int width, int height) {
+    filmWidth_ = width;
+    filmHeight_ = height;
+  }
   // Builds the object; every parameter and child must have been used.
   std::shared_ptr<Object> build(PluginSpec& spec);
   // A plugin given directly inside <scene>.
@@ -190,6 +195,7 @@ class Builder {
     std::string id;
   };
   Scene& scene_;
+  int filmWidth_ = 0, filmHeight_ = 0;  // overrideFilmSize
   std::vector<LightSlot> slots_;
   std::shared_ptr<const BSDF> defaultGrey_, defaultBlack_;
   SourceLoc sensorLoc_, integratorLoc_, environmentLoc_;

@@ -32,7 +32,9 @@ class Loader {
  public:
   Loader(Scene& scene, const std::map<std::string, std::string>& defines,
          const LoadOptions& options)
-      : attrs_(defines), builder_(scene), options_(options) {}
+      : attrs_(defines), builder_(scene), options_(options) {
+    if (options.filmWidth > 0) builder_.overrideFilmSize(options.filmWidth, options.filmHeight);
+  }
 
   void loadRoot(const std::string& path) {
     // Files named in included files are also looked up beside the main scene file, as
@@ -329,6 +331,10 @@ std::unique_ptr<Scene> loadScene(const std::string& path,
         fmt::format("{}: no <sensor>; using a 45 degree perspective camera that sees the "
                     "whole scene",
                     path));
+    if (options.filmWidth > 0) {
+      scene->film.width = options.filmWidth;
+      scene->film.height = options.filmHeight;
+    }
     scene->camera = loader::Builder::defaultCamera(scene->bounds, scene->film);
   }
   return scene;

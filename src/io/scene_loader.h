@@ -17,6 +17,9 @@ struct LoadOptions {
   // Parameters haze does not read (unknown, or ignored with a reason) are errors, not
   // warnings.
   bool strict = false;
+  // When > 0, the film's size in pixels, replacing the scene's (haze render --size); a
+  // meter's film stays 1x1.
+  int filmWidth = 0, filmHeight = 0;
 };
 std::unique_ptr<Scene> loadScene(const std::string& path,
                                  const std::map<std::string, std::string>& defines = {},

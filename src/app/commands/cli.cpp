@@ -44,6 +44,8 @@ CommandLine::Impl::Impl() {
   render->add_option("--max-memory", r.maxMemory,
                      "refuse renders estimated to need more (e.g. 4G, 512M; default: the "
                      "available memory less a margin)");
+  render->add_option("--size", r.size,
+                     "film size WIDTHxHEIGHT, replacing the scene's (a meter stays 1x1)");
   render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
   render->add_flag("--strict", r.strict,
                    "parameters haze does not read are errors (default: warnings)");

@@ -21,6 +21,7 @@ struct RenderArgs {
   std::vector<std::string> params;  // integrator parameters, name=value
   std::string statsFile;
   std::string maxMemory;  // empty: available memory less a margin
+  std::string size;       // WIDTHxHEIGHT replacing the film's; empty: the scene's
   bool quiet = false;
   bool strict = false;  // parameters haze does not read are errors
 };

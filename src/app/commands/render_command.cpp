@@ -10,9 +10,12 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <tuple>
+#include <utility>
 
 #include "app/commands/commands.h"
 #include "core/error.h"
@@ -88,6 +91,21 @@ void applyIntegratorParams(Properties& integrator, const std::vector<std::string
   }
 }
 
+namespace {
+// --size WIDTHxHEIGHT, each side as a film's may be.
+std::pair<int, int> parseFilmSize(const std::string& text) {
+  constexpr int kMaxSide = 16384;
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 1 || h < 1 ||
+      w > kMaxSide || h > kMaxSide || 1LL * w * h > (1LL << 26))
+    throw InputError(fmt::format(
+        "--size must be WIDTHxHEIGHT, each in [1, {}] and at most 2^26 pixels, got '{}'", kMaxSide,
+        text));
+  return {w, h};
+}
+}  // namespace
+
 int runRender(const RenderArgs& args) {
   using Clock = std::chrono::steady_clock;
   setLogQuiet(args.quiet);
@@ -110,7 +128,10 @@ int runRender(const RenderArgs& args) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
 
   auto t0 = Clock::now();
-  std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines, {args.strict});
+  LoadOptions load;
+  load.strict = args.strict;
+  if (!args.size.empty()) std::tie(load.filmWidth, load.filmHeight) = parseFilmSize(args.size);
+  std::unique_ptr<Scene> scene = loadScene(args.scene, args.defines, load);
   if (!args.integrator.empty())
     scene->integrator = Properties("integrator", args.integrator, {"haze", 0});
   applyIntegratorParams(scene->integrator, args.params);
