@@ -18,7 +18,9 @@ endif()
 # with those sanitizers; undefined behaviour stops the program.
 set(HAZE_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...)")
 if(HAZE_SANITIZE)
-  add_compile_options(-fsanitize=${HAZE_SANITIZE} -fno-omit-frame-pointer -g)
+  # -O1 (after the build type's -O3, so it wins) and line tables only (-g1): what the
+  # sanitizers' reports need, and about a third of the compile time of -O3 -g.
+  add_compile_options(-fsanitize=${HAZE_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
   if(HAZE_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
