@@ -7,37 +7,50 @@
 #   bench/plugins.sh [--page-only] [SCENE...]
 # Environment: PLUGIN_SECONDS (per integrator, default 10), PLUGIN_REF_SPP (1024),
 # HAZE (the binary, build/haze). --page-only: the page and table from the last runs.
+# A scene that only photons can render (a collimated beam) has "photons" as its fourth
+# field: its reference is the photon mapper for PLUGIN_REF_FACTOR (default 16) times
+# PLUGIN_SECONDS, and volpath's image shows what it sees (black).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 T=${PLUGIN_SECONDS:-10}
 REF_SPP=${PLUGIN_REF_SPP:-1024}
+REF_FACTOR=${PLUGIN_REF_FACTOR:-16}
 haze=${HAZE:-build/haze}
 page_only=
 if [ "${1:-}" = --page-only ]; then page_only=1; shift; fi
 
-# name|title|what it shows
+# name|title|what it shows[|photons]
 SCENES=(
   "rough-metals|Rough conductors|Gold (Beckmann, alpha 0.1), copper (GGX, alpha 0.3) and aluminium with anisotropic GGX roughness (alphaU 0.05, alphaV 0.4), on a checkerboard-textured floor."
   "rough-dielectrics|Rough dielectric, plastic and diffuse|Rough glass (GGX, alpha 0.15), a rough blue plastic, an Oren-Nayar clay (alpha 0.8) and a Lambertian sphere of the same albedo."
   "textures-meshes|Textures and serialized meshes|A torus from a Mitsuba .serialized file with a bitmap on its uvs, a rough plastic cube with the bitmap repeated, a sphere with a scaled checkerboard."
+  "bump-maps|Bump maps|A ring pattern as displacement: raised on a rough gold sphere and a rough plastic cube, pressed in (a negative scale) on a diffuse disk."
+  "lasers|Collimated beams|Three coloured collimated beams in thin fog, ending on a bump-mapped floor. Only photons carry a collimated beam's light: volpath, like Mitsuba's path tracers, renders it black.|photons"
 )
+# The scenes to render (all, or those named); the table and page always show all.
+RUN=("${SCENES[@]}")
 if [ $# -gt 0 ]; then
-  keep=()
+  RUN=()
   for s in "${SCENES[@]}"; do
-    for want in "$@"; do [ "${s%%|*}" = "$want" ] && keep+=("$s"); done
+    for want in "$@"; do [ "${s%%|*}" = "$want" ] && RUN+=("$s"); done
   done
-  SCENES=("${keep[@]}")
 fi
 
 mkdir -p docs/plugins out/plugins
-for s in "${SCENES[@]}"; do
+for s in "${RUN[@]}"; do
   name=${s%%|*}
   scene=scenes/plugins/$name.xml
   o=out/plugins/$name
   [ -n "$page_only" ] && continue
-  echo "plugins: $name (reference $REF_SPP spp, then $T s each)" >&2
-  $haze render "$scene" --integrator volpath --spp "$REF_SPP" -q -o "$o-reference.exr" \
-    -o "docs/plugins/$name-reference.png"
+  if [ "${s##*|}" = photons ]; then
+    echo "plugins: $name (photon mapper reference, $((REF_FACTOR * T)) s, then $T s each)" >&2
+    $haze render "$scene" --integrator photonmapper -P glossySamples=4 --time $((REF_FACTOR * T)) \
+      -q -o "$o-reference.exr" -o "docs/plugins/$name-reference.png"
+  else
+    echo "plugins: $name (reference $REF_SPP spp, then $T s each)" >&2
+    $haze render "$scene" --integrator volpath --spp "$REF_SPP" -q -o "$o-reference.exr" \
+      -o "docs/plugins/$name-reference.png"
+  fi
   $haze render "$scene" --integrator volpath --time "$T" -q -o "$o-volpath.exr" \
     -o "docs/plugins/$name-volpath.png" --stats "$o-volpath.json"
   $haze render "$scene" --integrator photonmapper -P glossySamples=4 --time "$T" -q \
@@ -63,7 +76,8 @@ begin="<!-- plugins-page:begin -->" end="<!-- plugins-page:end -->"
 {
   echo "$begin"
   echo "\`bench/plugins.sh\`: scenes/plugins/*.xml at 240x160, $T s per integrator on $(nproc) cores"
-  echo "(the photon mapper with glossySamples 4), against volpath at $REF_SPP spp. Images:"
+  echo "(the photon mapper with glossySamples 4), against volpath at $REF_SPP spp (Collimated"
+  echo "beams: against the photon mapper for $REF_FACTOR x $T s; volpath cannot see them). Images:"
   echo "docs/plugins/index.html."
   echo
   cat out/plugins-table.md
@@ -94,7 +108,7 @@ mapper at equal time. The <a href="../gallery/index.html">gallery</a> shows the 
 scenes.</p>
 HEAD
   for s in "${SCENES[@]}"; do
-    IFS='|' read -r name title what <<< "$s"
+    IFS='|' read -r name title what ref <<< "$s"
     o=out/plugins/$name
     echo "<h2>$(echo "$title" | html)</h2>"
     echo "<p>$(echo "$what" | html)</p>"
@@ -102,6 +116,8 @@ HEAD
       cap=$i
       [ "$i" != reference ] && cap="$i, $T s, relMSE $(cat "$o-$i.relmse")"
       [ "$i" = reference ] && cap="volpath reference, $REF_SPP spp"
+      [ "$i" = reference ] && [ "$ref" = photons ] &&
+        cap="photon mapper reference, $((REF_FACTOR * T)) s"
       echo "<figure><img src=\"$name-$i.png\" width=\"240\" height=\"160\" alt=\"$name, $i\"><figcaption>$cap</figcaption></figure>"
     done
   done
