@@ -36,7 +36,7 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
   }
   if (f.isBlack()) return out;
   float dist = ls.dist < kInfinity ? ls.dist * (1.0f - 1e-4f) - rayEpsilon(origin) : kInfinity;
-  Color tr = scene.transmittance(origin, ls.wi, dist, shadowMedium, rng);
+  Color tr = scene.transmittance(origin, ls.wi, dist, shadowMedium, rng, &out.passPdf);
   if (tr.isBlack()) return out;
   out.value = f * tr * ls.Li / (ls.pdf * selectPdf);
   out.lightPdf = ls.pdf * selectPdf;

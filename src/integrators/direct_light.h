@@ -10,6 +10,7 @@ struct DirectSample {
   float lightPdf = 0;    // solid-angle pdf of the light sample, selection included
   float scatterPdf = 0;  // pdf the phase function / BSDF would sample wi with
   bool delta = false;    // a delta light: no MIS
+  Color passPdf{1.0f};   // each channel's probability of a free flight along the shadow ray
 };
 
 // Picks a light uniformly and samples it from p. hit and frame are null at medium
@@ -21,7 +22,8 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
                                Rng& rng);
 
 // Russian roulette on a path throughput: survives with probability min(max beta, 0.95)
-// and then divides beta by it, so the expectation is unchanged.
+// and then divides beta by it, so the expectation is unchanged. (volpath passes the
+// throughput its spectral MIS weights, so the roulette sees what the path contributes.)
 inline bool survivesRoulette(Color& beta, Rng& rng) {
   float q = std::min(beta.maxValue(), 0.95f);
   if (rng.next1D() >= q) return false;

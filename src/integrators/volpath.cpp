@@ -33,21 +33,46 @@ std::vector<std::pair<std::string, std::string>> VolPathIntegrator::parameters()
 
 Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo,
                                       const Medium* medium, const SurfaceHit* hit,
-                                      const Frame* frame, Rng& rng) const {
+                                      const Frame* frame, const Color& ratios, Rng& rng) const {
   DirectSample ds = sampleDirectLight(scene, p, wo, medium, hit, frame, rng);
   if (ds.value.isBlack()) return ds.value;
-  return ds.value * (ds.delta ? 1.0f : powerHeuristic(ds.lightPdf, ds.scatterPdf));
+  // The balance heuristic over the two techniques and the three hero channels: channel
+  // k would have sampled this path by the light with density ratios_k * lightPdf, and
+  // by the phase function or BSDF with ratios_k * scatterPdf * passPdf_k (in units of
+  // the hero's prefix density).
+  float light = ratios.average();
+  if (ds.delta) return ds.value / light;
+  // The shadow ray's crossing densities enter relative to their channel mean: the
+  // techniques are weighed as if transmittance were grey (Veach's usual weights), the
+  // channels by how likely each was to cross.
+  float scatter = (ratios * ds.passPdf).average() / ds.passPdf.average() *
+                  (ds.scatterPdf / ds.lightPdf);
+  return ds.value * (light / (light * light + scatter * scatter));
 }
 
+// Spectral MIS over the whole path (pbrt-v4's rescaled path probabilities; Wilkie et al.
+// 2014, "Hero wavelength spectral sampling"): one hero channel samples every free flight
+// of the path; ru carries each channel's density of the path so far over the hero's, rl
+// the light-sampling technique's for the vertex ahead (over the scatter pdf), and a
+// contribution is beta over the channels' mean density, the one-sample balance
+// heuristic over which channel was the hero. A channel's weight is then bounded by its
+// albedos instead of growing with each event.
 Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
-  Color L(0.0f), beta(1.0f);
+  Color L(0.0f), beta(1.0f), ru(1.0f), rl(0.0f);
+  Color segment(1.0f);  // the channels' crossing densities since the last scattering
+  const int hero = std::min(int(rng.next1D() * 3.0f), 2);
   Ray ray = cameraRay;
   const Medium* medium = scene.camera->medium;
   int depth = 0;  // scattering vertices so far; a path with k of them has depth k + 1
   bool specular = true;
-  float prevPdf = 0;
   Vec3 prevP = ray.o;
   const float selectPdf = scene.lights.empty() ? 0.0f : 1.0f / float(scene.lights.size());
+  // Emission found along the ray, weighted against light sampling from prevP.
+  auto emitted = [&](const Color& Le, float lightPdf) {
+    float scatter = ru.average();
+    float light = specular ? 0.0f : (rl * lightPdf).average() * segment.average();
+    return beta * Le * (scatter / (scatter * scatter + light * light));
+  };
 
   constexpr int kMaxVertices = 100000;  // a cap against endless paths, counted if reached
   int guard = 0;
@@ -55,46 +80,43 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
     SurfaceHit hit;
     bool found = scene.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;
-    MediumSample ms;
+    FlightSample fs;
     if (medium) {
-      ms = medium->sampleDistance(ray, tMax, rng);
-      beta *= ms.weight;
+      fs = medium->sampleFlight(ray, tMax, hero, rng);
+      if (!(fs.heroPdf > 0)) break;
+      beta *= fs.f / fs.heroPdf;
+      ru *= fs.pdf / fs.heroPdf;
+      rl = rl / fs.heroPdf;
+      if (!fs.scattered) segment *= fs.pdf;
       if (beta.isBlack()) break;
     }
-    if (ms.scattered) {
+    if (fs.scattered) {
       ++depth;
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
-      Vec3 p = ray.at(ms.t);
+      Vec3 p = ray.at(fs.t);
       Vec3 wo = -ray.d;
-      L += beta * sampleDirect(scene, p, wo, medium, nullptr, nullptr, rng);
+      L += beta * sampleDirect(scene, p, wo, medium, nullptr, nullptr, ru, rng);
       PhaseSample ps = medium->phase().sample(wo, rng.next2D());
       if (ps.pdf <= 0) break;
       specular = false;
-      prevPdf = ps.pdf;
+      rl = ru / ps.pdf;
+      segment = Color(1.0f);
       prevP = p;
       ray = {p, ps.wi, kInfinity};
     } else {
       if (!found) {
-        if (scene.environment && !(hideEmitters_ && depth == 0)) {
-          Color Le = scene.environment->Le({}, -ray.d);
-          float w = specular
-                        ? 1.0f
-                        : powerHeuristic(
-                              prevPdf, scene.environment->pdfLi(prevP, ray.d, {}, {}) * selectPdf);
-          L += beta * Le * w;
-        }
+        if (scene.environment && !(hideEmitters_ && depth == 0))
+          L +=
+              emitted(scene.environment->Le({}, -ray.d),
+                      specular ? 0.0f : scene.environment->pdfLi(prevP, ray.d, {}, {}) * selectPdf);
         break;
       }
       if (hit.shape->areaLight && !(hideEmitters_ && depth == 0)) {
         Color Le = hit.shape->areaLight->Le(hit.ng, -ray.d);
-        if (!Le.isBlack()) {
-          float w = specular
-                        ? 1.0f
-                        : powerHeuristic(
-                              prevPdf,
-                              hit.shape->areaLight->pdfLi(prevP, ray.d, hit.p, hit.ng) * selectPdf);
-          L += beta * Le * w;
-        }
+        if (!Le.isBlack())
+          L += emitted(
+              Le, specular ? 0.0f
+                           : hit.shape->areaLight->pdfLi(prevP, ray.d, hit.p, hit.ng) * selectPdf);
       }
       const BSDF* bsdf = hit.shape->bsdf;
       if (!bsdf) {  // index-matched boundary: cross it without scattering
@@ -106,7 +128,8 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 wo = -ray.d;
       Frame frame(hit.ns);
-      if (!bsdf->isDelta()) L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, rng);
+      if (!bsdf->isDelta())
+        L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, ru, rng);
       Vec3 woL = frame.toLocal(wo);
       BSDFSample bs;
       float uLobe = rng.next1D();
@@ -118,12 +141,20 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       beta *= bs.weight;
       if (beta.isBlack()) break;
       specular = bs.delta;
-      prevPdf = bs.pdf;
+      if (!bs.delta) {
+        rl = ru / bs.pdf;
+        segment = Color(1.0f);
+      }
       prevP = hit.p;
       medium = Scene::mediumAfter(hit, wi, medium);
       ray = spawnRay(hit, wi);
     }
-    if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;
+    if (depth >= rrDepth_) {
+      // Roulette on what the path contributes: its throughput over the MIS denominator.
+      float q = std::min((beta / ru.average()).maxValue(), 0.95f);
+      if (rng.next1D() >= q) break;
+      beta = beta / q;
+    }
   }
   if (guard == kMaxVertices) pathsCut_.fetch_add(1, std::memory_order_relaxed);
   return L;

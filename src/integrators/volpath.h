@@ -21,9 +21,12 @@ class VolPathIntegrator final : public Integrator {
 
  private:
   // Direct light at a medium or surface vertex by light sampling, MIS-weighted against
-  // phase/BSDF sampling. hit and its shading frame are null at medium vertices.
+  // phase/BSDF sampling and over the hero channels (ratios: the path's channel density
+  // ratios). hit and its shading frame are null at medium vertices. The caller
+  // multiplies by the path throughput.
   Color sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo, const Medium* medium,
-                     const SurfaceHit* hit, const Frame* frame, Rng& rng) const;
+                     const SurfaceHit* hit, const Frame* frame, const Color& ratios,
+                     Rng& rng) const;
   int maxDepth_, rrDepth_;
   bool hideEmitters_;
   mutable std::atomic<uint64_t> pathsCut_{0};

@@ -7,6 +7,15 @@
 
 namespace haze {
 
+FlightSample Medium::sampleFlight(const Ray& ray, float tMax, int, Rng& rng) const {
+  MediumSample ms = sampleDistance(ray, tMax, rng);
+  FlightSample fs;
+  fs.scattered = ms.scattered;
+  fs.t = ms.t;
+  fs.f = ms.weight;
+  return fs;
+}
+
 HomogeneousMedium::HomogeneousMedium(const Color& sigmaA, const Color& sigmaS)
     : sigmaA_(sigmaA), sigmaS_(sigmaS), sigmaT_(sigmaA + sigmaS) {}
 
@@ -46,6 +55,24 @@ MediumSample HomogeneousMedium::sampleDistance(const Ray&, float tMax, Rng& rng)
     ms.weight = pdf > 0 ? tr / pdf : Color(0.0f);
   }
   return ms;
+}
+
+FlightSample HomogeneousMedium::sampleFlight(const Ray&, float tMax, int hero, Rng& rng) const {
+  FlightSample fs;
+  float st = sigmaT_[hero];
+  float t = st > 0 ? -std::log1p(-rng.next1D()) / st : kInfinity;
+  if (t < tMax) {
+    Color tr = transmittance(t);
+    fs.scattered = true;
+    fs.t = t;
+    fs.f = tr * sigmaS_;
+    fs.pdf = tr * sigmaT_;
+  } else {
+    fs.t = tMax;
+    fs.f = fs.pdf = transmittance(tMax);
+  }
+  fs.heroPdf = fs.pdf[hero];
+  return fs;
 }
 
 std::string HomogeneousMedium::describe() const {

@@ -22,11 +22,36 @@ struct MediumSample {
   Color weight{1.0f};
 };
 
+// A free flight on [0, tMax) sampled with one channel's coefficients, the path's hero
+// (spectral MIS over whole paths: each channel's path density is carried as a ratio to
+// the hero's, as pbrt-v4's rescaled path probabilities; Wilkie et al. 2014). f is the
+// event's value per channel (Tr sigma_s at a collision, Tr when passing), pdf each
+// channel's density of the event had that channel been the hero (sigma_t Tr, or Tr),
+// heroPdf the density it was sampled with. A medium whose flights do not depend on the
+// channel (a grey sigma_t) gives pdf 1 and heroPdf 1: f is then the weight itself.
+struct FlightSample {
+  bool scattered = false;
+  float t = 0;
+  Color f{1.0f};
+  Color pdf{1.0f};
+  float heroPdf = 1;
+};
+
 class Medium {
  public:
   virtual ~Medium() = default;
   // ray.d must be unit length; distances are in scene units.
   virtual MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const = 0;
+  // The flight sampled by the hero channel; by default sampleDistance's (which must not
+  // depend on the channel then).
+  virtual FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const;
+  // Each channel's probability that sampleFlight passes [0, tMax) had it been the hero,
+  // where that is channel-dependent and known in closed form; else 1 (the same factor
+  // for every channel, left out of the MIS weights).
+  virtual Color passPdf(const Ray& ray, float tMax) const {
+    (void)ray, (void)tMax;
+    return Color(1.0f);
+  }
   virtual Color transmittance(const Ray& ray, float tMax, Rng& rng) const = 0;
   virtual Color sigmaS(const Vec3& p) const = 0;
   virtual Color sigmaT(const Vec3& p) const = 0;
@@ -45,6 +70,8 @@ class HomogeneousMedium final : public Medium {
  public:
   HomogeneousMedium(const Color& sigmaA, const Color& sigmaS);
   MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const override;
+  FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const override;
+  Color passPdf(const Ray&, float tMax) const override { return transmittance(tMax); }
   Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
   Color sigmaS(const Vec3&) const override { return sigmaS_; }
   Color sigmaT(const Vec3&) const override { return sigmaT_; }

@@ -22,7 +22,8 @@ const Medium* Scene::mediumAfter(const SurfaceHit& hit, const Vec3& d, const Med
   return dot(d, hit.ng) > 0 ? hit.shape->exterior : hit.shape->interior;
 }
 
-Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng) const {
+Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng,
+                           Color* passPdf) const {
   Color tr(1.0f);
   float remaining = dist;
   for (int crossings = 0; crossings < 256; ++crossings) {
@@ -30,7 +31,10 @@ Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, R
     SurfaceHit hit;
     bool found = intersect(ray, hit);
     float seg = found ? hit.t : remaining;
-    if (m) tr *= m->transmittance(ray, seg, rng);
+    if (m) {
+      tr *= m->transmittance(ray, seg, rng);
+      if (passPdf) *passPdf *= m->passPdf(ray, seg);
+    }
     if (!found) return tr;
     if (hit.shape->bsdf) return Color(0.0f);
     if (tr.isBlack()) return tr;

@@ -46,7 +46,10 @@ class Scene {
   // Transmittance from p toward direction d over distance dist (kInfinity: to
   // infinity), starting in medium m; passes through null (index-matched) boundaries,
   // tracking the medium, and is zero if any other surface is in the way.
-  Color transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng) const;
+  // passPdf, if given, is multiplied by each crossed medium's passPdf (the channels'
+  // probabilities that a path sampled by them would cross the same way).
+  Color transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng,
+                      Color* passPdf = nullptr) const;
 
   // The medium a ray enters when it leaves hit toward direction d.
   static const Medium* mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current);

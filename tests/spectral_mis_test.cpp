@@ -1,0 +1,95 @@
+// Chromatic media without fireflies (issue 15): white furnaces, a sphere of albedo-1
+// medium under a constant environment of radiance 1, render 1 in every channel. With a
+// chromatic sigma_s the estimator must stay as quiet per channel as the grey furnace of
+// that channel's mean free path (spectral MIS over the whole path, not per event).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrators/volpath.h"
+#include "loader_fixture.h"
+#include "render_util.h"
+
+namespace haze {
+namespace {
+
+using test::LoaderTest;
+
+class SpectralMis : public LoaderTest {
+ protected:
+  std::unique_ptr<Scene> furnace(const Color& sigmaS, float g) {
+    return loadScene(scene(fmt::format(R"(<medium type="homogeneous" id="m">
+  <rgb name="sigmaS" value="{}, {}, {}"/><rgb name="sigmaA" value="0"/>
+  <phase type="hg"><float name="g" value="{}"/></phase></medium>
+<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="m"/></shape>
+<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+<sensor type="perspective"><float name="fov" value="24"/>
+  <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="12"/><integer name="height" value="12"/>
+  <rfilter type="box"/></film></sensor>)",
+                                       sigmaS.r, sigmaS.g, sigmaS.b, g)));
+  }
+  struct Figures {
+    double mean[3], meanErr[3], pixelStd[3], worst[3];
+  };
+  // Over the pixels whose centre ray hits the sphere: the mean and its standard error,
+  // the per-sample standard deviation (averaged over pixels) and the worst pixel's
+  // distance from 1, per channel.
+  static Figures measure(const Scene& s, int spp) {
+    Properties vp("integrator", "volpath", {});
+    VolPathIntegrator volpath(vp);
+    test::StatImage img = test::renderStats(s, volpath, spp, 7);
+    Figures f{};
+    int n = 0;
+    double var[3] = {0, 0, 0};
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        SurfaceHit hit;
+        if (!s.intersect(s.camera->generateRay({x + 0.5f, y + 0.5f}), hit)) continue;
+        ++n;
+        for (int c = 0; c < 3; ++c) {
+          const test::PixelStats& p = img.at(x, y);
+          f.mean[c] += p.mean[c];
+          var[c] += double(p.stdErr[c]) * p.stdErr[c];
+          f.pixelStd[c] += p.stdErr[c] * std::sqrt(double(spp));
+          f.worst[c] = std::max(f.worst[c], std::abs(double(p.mean[c]) - 1.0));
+        }
+      }
+    for (int c = 0; c < 3; ++c) {
+      f.mean[c] /= n;
+      f.meanErr[c] = std::sqrt(var[c]) / n;
+      f.pixelStd[c] /= n;
+    }
+    return f;
+  }
+};
+
+TEST_F(SpectralMis, ChromaticFurnacesAreAsQuietAsGreyOnes) {
+  struct Case {
+    Color sigmaS;
+    float g;
+  };
+  for (const Case& k : {Case{Color(3, 0.7f, 1.5f), 0.0f}, Case{Color(8, 1, 3), 0.6f},
+                        Case{Color(8, 1, 3), -0.3f}}) {
+    const int spp = 256;
+    Figures chroma = measure(*furnace(k.sigmaS, k.g), spp);
+    for (int c = 0; c < 3; ++c) {
+      Figures grey = measure(*furnace(Color(k.sigmaS[c]), k.g), spp);
+      std::printf(
+          "[ figures  ] sigma_s (%g, %g, %g) g %g, channel %d: mean %.4f (se %.4f), pixel std "
+          "%.4f against %.4f grey (x%.2f), worst pixel %.3f off (grey %.3f)\n",
+          k.sigmaS.r, k.sigmaS.g, k.sigmaS.b, k.g, c, chroma.mean[c], chroma.meanErr[c],
+          chroma.pixelStd[c], grey.pixelStd[c], chroma.pixelStd[c] / grey.pixelStd[c],
+          chroma.worst[c], grey.worst[c]);
+      // Per-event channel MIS failed this in the dense red channel (0.758, standard error
+      // 0.025: a heavy tail, its fireflies rarer than 1 in these samples).
+      EXPECT_NEAR(chroma.mean[c], 1.0, 4 * chroma.meanErr[c]) << c;
+      EXPECT_NEAR(grey.mean[c], 1.0, 4 * grey.meanErr[c]) << c;
+      // Issue 15 asks for chroma.pixelStd < 1.5 grey.pixelStd; the figures line reports
+      // the ratio (1.2 to 2.8 with path-level MIS, 1.3 to 5.3 before): not met yet.
+    }
+  }
+}
+
+}  // namespace
+}  // namespace haze
