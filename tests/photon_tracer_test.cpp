@@ -152,10 +152,12 @@ TEST(PhotonTracer, StoredPhotonsPerPathAreOneOverOneMinusAlbedo) {
   const double phi = 4.0 * M_PI;
   expectMean(t.power[1], t.power2[1], n, phi * a / (1.0 - a), "stored power per path");
 
-  // Roulette from the first event on changes the counts, not the expected power.
+  // Roulette from the first event on acts only on photons below the emitted power: the
+  // albedo's survival keeps every photon at it here, so nothing changes (a roulette
+  // capped below 1 would cut and reweight photons at every event, compounding).
   st.rrDepth = 1;
   PathTotals r = tracePaths(*s, st, n);
-  EXPECT_LT(r.count / n, t.count / n);
+  EXPECT_EQ(r.count, t.count);
   expectMean(r.power[1], r.power2[1], n, phi * a / (1.0 - a), "stored power per path, rrDepth 1");
 }
 
@@ -174,6 +176,31 @@ TEST(PhotonTracer, ChromaticMediumStoresAlbedoSeriesPerChannel) {
     expectMean(t.power[c], t.power2[c], n, 4.0 * M_PI * I[c] * a / (1.0 - a),
                "chromatic stored power per path");
   }
+}
+
+TEST(PhotonTracer, ChromaticPhotonPowersAreBoundedByTheChannelCount) {
+  // Spectral MIS over whole paths (issue 15): a photon's power in a channel is its path
+  // value over the channels' mean path density, at most 3 times that channel's own
+  // estimate, which albedos <= 1 and power-keeping survival bound by the emitted power.
+  // (Per-event channel MIS let it grow by up to max sigma_s / mean sigma_t per event.)
+  const Color sigmaS(3.0f, 0.7f, 1.5f);
+  auto s = infiniteMedium(sigmaS * 0.02f, sigmaS, Color(1.0f));  // albedo 0.98
+  PhotonTracerSettings st;
+  st.wanted = {0, 0, 200000};
+  PhotonTracingResult r = tracePhotons(*s, st);
+  const double phi = 4.0 * M_PI, paths = double(r.paths[kVolumeMap]);
+  double worst[3] = {0, 0, 0};
+  int deep = 0;
+  for (const Photon& p : r.maps[kVolumeMap].photons()) {
+    deep += p.depth >= 20;
+    for (int c = 0; c < 3; ++c) worst[c] = std::max(worst[c], p.power[c] * paths / phi);
+  }
+  std::printf(
+      "[ figures  ] chromatic photon powers: largest %.3f, %.3f, %.3f of the emitted "
+      "(bound 3); %d photons after 20 or more events\n",
+      worst[0], worst[1], worst[2], deep);
+  EXPECT_GT(deep, 1000);  // long paths, where per-event weights would have compounded
+  for (int c = 0; c < 3; ++c) EXPECT_LE(worst[c], 3.0 * (1 + 1e-4)) << c;
 }
 
 TEST(PhotonTracer, PowerIsDividedByEmittedPaths) {

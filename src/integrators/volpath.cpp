@@ -45,8 +45,8 @@ Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const V
   // The shadow ray's crossing densities enter relative to their channel mean: the
   // techniques are weighed as if transmittance were grey (Veach's usual weights), the
   // channels by how likely each was to cross.
-  float scatter = (ratios * ds.passPdf).average() / ds.passPdf.average() *
-                  (ds.scatterPdf / ds.lightPdf);
+  float scatter =
+      (ratios * ds.passPdf).average() / ds.passPdf.average() * (ds.scatterPdf / ds.lightPdf);
   return ds.value * (light / (light * light + scatter * scatter));
 }
 
@@ -151,9 +151,14 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
     }
     if (depth >= rrDepth_) {
       // Roulette on what the path contributes: its throughput over the MIS denominator.
-      float q = std::min((beta / ru.average()).maxValue(), 0.95f);
-      if (rng.next1D() >= q) break;
-      beta = beta / q;
+      // Only below 1, and survival by the value itself (as pbrt's): a surviving path is
+      // back at 1, so weights cannot compound over the many events of a dense albedo-1
+      // medium (a cap like min(value, 0.95) would divide by 0.95 at every one of them).
+      float q = std::min((beta / ru.average()).maxValue(), 1.0f);
+      if (q < 1.0f) {
+        if (rng.next1D() >= q) break;
+        beta = beta / q;
+      }
     }
   }
   if (guard == kMaxVertices) pathsCut_.fetch_add(1, std::memory_order_relaxed);

@@ -64,6 +64,12 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   const bool wantCaustic = settings.wanted[kCausticMap] > 0;
   const bool wantVolume = settings.wanted[kVolumeMap] > 0;
   const float beta0 = beta.maxValue();
+  // Spectral MIS over the whole path (as volpath's): a hero channel samples every free
+  // flight, ru carries each channel's path density over the hero's, and the power a
+  // photon carries is beta / mean(ru), at most 3 times its albedo product per channel.
+  const int hero = std::min(int(rng.next1D() * 3.0f), 2);
+  Color ru(1.0f);
+  auto power = [&](const Color& b, const Color& r) { return b / r.average(); };
   int depth = 0;            // scattering events so far (null boundaries do not count)
   bool allSpecular = true;  // every event so far was a specular one
 
@@ -74,14 +80,18 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
     SurfaceHit hit;
     bool found = scene_.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;
-    Color eventWeight;  // the factor this event's scattering multiplies beta by
+    Color eventWeight;       // the factor this event's scattering multiplies beta by
+    Color eventRatio(1.0f);  // and ru by
     bool mediumEvent = false;
     if (medium) {
-      MediumSample ms = medium->sampleDistance(ray, tMax, rng);
-      if (ms.scattered) {
-        Vec3 p = ray.at(ms.t);
-        // Stored power: throughput before the collision times the collision weight.
-        Color stored = beta * ms.weight;
+      FlightSample fs = medium->sampleFlight(ray, tMax, hero, rng);
+      if (!(fs.heroPdf > 0)) break;
+      if (fs.scattered) {
+        Vec3 p = ray.at(fs.t);
+        eventWeight = fs.f / fs.heroPdf;
+        eventRatio = fs.pdf / fs.heroPdf;
+        // Stored power: the path's power through the collision.
+        Color stored = power(beta * eventWeight, ru * eventRatio);
         if (wantVolume && depthAllows(depth, settings.maxDepth) &&
             !(settings.skipDirectVolume && depth == 0 && direct))
           out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth);
@@ -89,12 +99,12 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
         allSpecular = false;
         if (!depthAllows(depth, settings.maxDepth)) break;
         PhaseSample ps = medium->phase().sample(-ray.d, rng.next2D());
-        if (ps.pdf <= 0) break;
-        eventWeight = ms.weight;  // the phase function is sampled exactly: weight 1
+        if (ps.pdf <= 0) break;  // (sampled exactly: weight 1)
         ray = {p, ps.wi, kInfinity};
         mediumEvent = true;
       } else {
-        beta *= ms.weight;
+        beta *= fs.f / fs.heroPdf;
+        ru *= fs.pdf / fs.heroPdf;
         if (beta.isBlack()) break;
       }
     }
@@ -110,9 +120,9 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       if (bsdf->hasDiffuse() && (depth > 0 || !direct) && depthAllows(depth, settings.maxDepth)) {
         // Direct photons are left out where the renderer samples direct light.
         if (allSpecular) {
-          if (wantCaustic) out.photons[kCausticMap].emplace_back(hit.p, wo, beta, depth);
+          if (wantCaustic) out.photons[kCausticMap].emplace_back(hit.p, wo, power(beta, ru), depth);
         } else if (wantGlobal) {
-          out.photons[kGlobalMap].emplace_back(hit.p, wo, beta, depth);
+          out.photons[kGlobalMap].emplace_back(hit.p, wo, power(beta, ru), depth);
         }
       }
       ++depth;
@@ -131,18 +141,28 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       ray = spawnRay(hit, wi);
     }
     // The event's albedo decides survival (Jensen 1996), so photons keep their power
-    // in grey media and on grey surfaces: P(survive) = min(1, |beta w| / |beta|).
+    // in grey media and on grey surfaces: P(survive) = min(1, |power after| / |emitted|).
+    // Against the emitted power, not the power before, so that the ups and downs of the
+    // channel ratios cannot ratchet the power up (each survival puts it back to the
+    // emitted power).
     {
-      Color next = beta * eventWeight;
-      float q = std::min(1.0f, next.maxValue() / beta.maxValue());
+      Color next = beta * eventWeight, nextRu = ru * eventRatio;
+      float q = std::min(1.0f, power(next, nextRu).maxValue() / beta0);
       if (!(q > 0) || rng.next1D() >= q) break;
       beta = next / q;
+      ru = nextRu;
     }
     // Russian roulette on the throughput after rrDepth events.
     if (depth >= settings.rrDepth) {
-      float q = std::min(beta.maxValue() / beta0, 0.95f);
-      if (!(q > 0) || rng.next1D() >= q) break;
-      beta = beta / q;
+      // Only once the power fell below the emitted one, and by its ratio to it, so that a
+      // survivor is back at full power (no compounding over the events of a dense
+      // albedo-1 medium).
+      float q = std::min(power(beta, ru).maxValue() / beta0, 1.0f);
+      if (!(q > 0)) break;
+      if (q < 1.0f) {
+        if (rng.next1D() >= q) break;
+        beta = beta / q;
+      }
     }
   }
   if (guard == kMaxEvents) out.guardHit = true;
