@@ -86,7 +86,7 @@ TEST_F(SpectralMis, ChromaticFurnacesAreAsQuietAsGreyOnes) {
       EXPECT_NEAR(chroma.mean[c], 1.0, 4 * chroma.meanErr[c]) << c;
       EXPECT_NEAR(grey.mean[c], 1.0, 4 * grey.meanErr[c]) << c;
       // Issue 15 asks for chroma.pixelStd < 1.5 grey.pixelStd; the figures line reports
-      // the ratio (1.2 to 2.8 with path-level MIS, 1.3 to 5.3 before): not met yet.
+      // the ratio (1.2 to 3.3 with path-level MIS, 1.3 to 5.3 before): not met yet.
     }
   }
 }
