@@ -233,42 +233,37 @@ std::shared_ptr<BSDF> roughPlastic(PluginSpec& s) {
   return std::make_shared<RoughPlasticBSDF>(dist, q.eta, q.d, q.r, q.nonlinear);
 }
 
-std::shared_ptr<BSDF> twoSided(PluginSpec& s) {
+// The one BSDF a wrapper (twosided, mask, bumpmap) holds, nested or referenced; `verb`
+// says what the wrapper does to it.
+std::shared_ptr<const BSDF> wrappedBsdf(PluginSpec& s, const char* verb) {
   std::vector<Child*> inner = takeChildren(s, "bsdf");
   if (inner.size() != 1)
     throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
-               "<bsdf type=\"twosided\"> wraps exactly one bsdf (found {})", inner.size());
+               "<bsdf type=\"{}\"> {}s exactly one bsdf (found {})", s.type, verb, inner.size());
   if (inner[0]->obj->nullBsdf)
-    throwInput(inner[0]->loc, "<bsdf type=\"twosided\"> cannot wrap a null bsdf");
-  return std::make_shared<TwoSidedBSDF>(inner[0]->obj->bsdf);
+    throwInput(inner[0]->loc, "<bsdf type=\"{}\"> cannot {} a null bsdf", s.type, verb);
+  return inner[0]->obj->bsdf;
+}
+
+std::shared_ptr<BSDF> twoSided(PluginSpec& s) {
+  return std::make_shared<TwoSidedBSDF>(wrappedBsdf(s, "wrap"));
 }
 
 std::shared_ptr<BSDF> mask(PluginSpec& s) {
-  std::vector<Child*> inner = takeChildren(s, "bsdf");
-  if (inner.size() != 1)
-    throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
-               "<bsdf type=\"mask\"> masks exactly one bsdf (found {})", inner.size());
-  if (inner[0]->obj->nullBsdf)
-    throwInput(inner[0]->loc, "<bsdf type=\"mask\"> cannot mask a null bsdf");
-  return std::make_shared<MaskBSDF>(inner[0]->obj->bsdf,
-                                    textureParam(s, "opacity", Color(0.5f), 0, 1));
+  std::shared_ptr<const BSDF> inner = wrappedBsdf(s, "mask");
+  return std::make_shared<MaskBSDF>(inner, textureParam(s, "opacity", Color(0.5f), 0, 1));
 }
 
 // bumpmap: one nested BSDF and one displacement texture (of any name), as in Mitsuba.
 std::shared_ptr<BSDF> bumpMap(PluginSpec& s) {
-  std::vector<Child*> inner = takeChildren(s, "bsdf");
-  if (inner.size() != 1)
-    throwInput(inner.size() > 1 ? inner[1]->loc : s.loc,
-               "<bsdf type=\"bumpmap\"> takes exactly one bsdf (found {})", inner.size());
-  if (inner[0]->obj->nullBsdf)
-    throwInput(inner[0]->loc, "<bsdf type=\"bumpmap\"> cannot bump a null bsdf");
+  std::shared_ptr<const BSDF> inner = wrappedBsdf(s, "bump");
   std::vector<Child*> tex = takeChildren(s, "texture");
   if (tex.size() != 1)
     throwInput(tex.size() > 1 ? tex[1]->loc : s.loc,
                "<bsdf type=\"bumpmap\"> takes exactly one displacement texture (found {})",
                tex.size());
   float scale = s.params.props.getFloatInRange("scale", 1.0f, -1e6f, 1e6f);
-  return std::make_shared<BumpMapBSDF>(inner[0]->obj->bsdf, tex[0]->obj->texture, scale);
+  return std::make_shared<BumpMapBSDF>(inner, tex[0]->obj->texture, scale);
 }
 
 // null: an index-matched boundary, no BSDF at all.
