@@ -65,9 +65,12 @@ table() {
   echo "| scene | volpath relMSE | photon mapper relMSE | seconds each |"
   echo "|---|---|---|---|"
   for s in "${SCENES[@]}"; do
-    IFS='|' read -r name title _ <<< "$s"
+    IFS='|' read -r name title _ ref <<< "$s"
     o=out/plugins/$name
-    echo "| $title | $(cat "$o-volpath.relmse") | $(cat "$o-photonmapper.relmse") | $T |"
+    vp=$(cat "$o-volpath.relmse")
+    # A black image scores low where the reference is dark: say what it is instead.
+    [ "$ref" = photons ] && vp="black (it cannot reach a collimated beam)"
+    echo "| $title | $vp | $(cat "$o-photonmapper.relmse") | $T |"
   done
 }
 table > out/plugins-table.md
@@ -76,7 +79,7 @@ begin="<!-- plugins-page:begin -->" end="<!-- plugins-page:end -->"
 {
   echo "$begin"
   echo "\`bench/plugins.sh\`: scenes/plugins/*.xml at 240x160, $T s per integrator on $(nproc) cores"
-  echo "(the photon mapper with glossySamples 4), against volpath at $REF_SPP spp (Collimated"
+  echo "(the photon mapper with glossySamples 4), against volpath at $REF_SPP spp (collimated"
   echo "beams: against the photon mapper for $REF_FACTOR x $T s; volpath cannot see them). Images:"
   echo "docs/plugins/index.html."
   echo
@@ -115,6 +118,7 @@ HEAD
     for i in reference volpath photonmapper; do
       cap=$i
       [ "$i" != reference ] && cap="$i, $T s, relMSE $(cat "$o-$i.relmse")"
+      [ "$i" = volpath ] && [ "$ref" = photons ] && cap="volpath, $T s: black, as in Mitsuba"
       [ "$i" = reference ] && cap="volpath reference, $REF_SPP spp"
       [ "$i" = reference ] && [ "$ref" = photons ] &&
         cap="photon mapper reference, $((REF_FACTOR * T)) s"
