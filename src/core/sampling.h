@@ -1,5 +1,6 @@
 // Sampling warps from the unit square and their densities.
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "core/vec.h"
@@ -55,6 +56,17 @@ inline Vec2 sampleUniformTriangle(Vec2 u) {
 inline float powerHeuristic(float fPdf, float gPdf) {
   float f = fPdf * fPdf, g = gPdf * gPdf;
   return f + g > 0 ? f / (f + g) : 0.0f;
+}
+
+// Russian roulette's survival probability for a path whose value (throughput, or a
+// photon's power over the emitted) is `value` after `depth` events: below 1 the value
+// itself, so that a survivor, divided by it, is back at 1 and weights cannot compound
+// over many events (as they do with a survival capped below 1); 1 above, except on
+// paths longer than kEndlessDepth (a closed box of perfect mirrors, an albedo-1 medium
+// no light leaves), which lose 5 % per event.
+constexpr int kEndlessDepth = 256;
+inline float survivalProbability(float value, int depth) {
+  return std::min(value, depth < kEndlessDepth ? 1.0f : 0.95f);
 }
 
 }  // namespace haze

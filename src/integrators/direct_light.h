@@ -1,6 +1,7 @@
 // Next-event estimation shared by the integrators: one light sample at a medium or
 // surface vertex, unweighted, with the densities a caller needs for MIS.
 #pragma once
+#include "core/sampling.h"
 #include "scene/scene.h"
 
 namespace haze {
@@ -21,11 +22,10 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
                                const Medium* medium, const SurfaceHit* hit, const Frame* frame,
                                Rng& rng);
 
-// Russian roulette on a path throughput: survives with probability min(max beta, 0.95)
-// and then divides beta by it, so the expectation is unchanged. (volpath passes the
-// throughput its spectral MIS weights, so the roulette sees what the path contributes.)
-inline bool survivesRoulette(Color& beta, Rng& rng) {
-  float q = std::min(beta.maxValue(), 0.95f);
+// Russian roulette on a path throughput by survivalProbability (core/sampling.h).
+inline bool survivesRoulette(Color& beta, int depth, Rng& rng) {
+  float q = survivalProbability(beta.maxValue(), depth);
+  if (q >= 1.0f) return true;
   if (rng.next1D() >= q) return false;
   beta = beta / q;
   return true;

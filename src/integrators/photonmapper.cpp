@@ -350,7 +350,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     countEmission = bs.delta;
     medium = Scene::mediumAfter(hit, wi, medium);
     ray = spawnRay(hit, wi);
-    if (depth >= rrDepth_ && !survivesRoulette(beta, rng)) break;
+    if (depth >= rrDepth_ && !survivesRoulette(beta, depth, rng)) break;
   }
   return L;
 }

@@ -154,7 +154,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) 
       // Only below 1, and survival by the value itself (as pbrt's): a surviving path is
       // back at 1, so weights cannot compound over the many events of a dense albedo-1
       // medium (a cap like min(value, 0.95) would divide by 0.95 at every one of them).
-      float q = std::min((beta / ru.average()).maxValue(), 1.0f);
+      float q = survivalProbability((beta / ru.average()).maxValue(), depth);
       if (q < 1.0f) {
         if (rng.next1D() >= q) break;
         beta = beta / q;

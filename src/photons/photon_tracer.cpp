@@ -157,6 +157,9 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       // Only once the power fell below the emitted one, and by its ratio to it, so that a
       // survivor is back at full power (no compounding over the events of a dense
       // albedo-1 medium).
+      // (No cut of long paths at full power, unlike survivalProbability's: the albedo's
+      // survival already ends them wherever the albedo is below 1, and the event cap
+      // where nothing is ever absorbed.)
       float q = std::min(power(beta, ru).maxValue() / beta0, 1.0f);
       if (!(q > 0)) break;
       if (q < 1.0f) {
