@@ -36,10 +36,11 @@ Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const V
                                       const Frame* frame, const Color& ratios, Rng& rng) const {
   DirectSample ds = sampleDirectLight(scene, p, wo, medium, hit, frame, rng);
   if (ds.value.isBlack()) return ds.value;
-  // The balance heuristic over the two techniques and the three hero channels: channel
-  // k would have sampled this path by the light with density ratios_k * lightPdf, and
-  // by the phase function or BSDF with ratios_k * scatterPdf * passPdf_k (in units of
-  // the hero's prefix density).
+  // Channel k (as the hero) would have sampled this path by the light with density
+  // ratios_k * lightPdf and by the phase function or BSDF with ratios_k * scatterPdf *
+  // passPdf_k (in units of the hero's prefix density). Each technique's density is the
+  // mean over the channels (the hero is drawn uniformly), and the two techniques are
+  // weighed by the power heuristic; emitted() in Li weighs the other side the same way.
   float light = ratios.average();
   if (ds.delta) return ds.value / light;
   // The shadow ray's crossing densities enter relative to their channel mean: the

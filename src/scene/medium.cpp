@@ -32,35 +32,20 @@ Color HomogeneousMedium::transmittance(const Ray&, float tMax, Rng&) const {
   return transmittance(tMax);
 }
 
-// Chromatic free-flight sampling: pick a channel uniformly and sample its exponential;
-// the density of the resulting distance is the average of the three channels' densities
-// (one-sample balance heuristic, as in pbrt-v3 section 15.2.1).
-MediumSample HomogeneousMedium::sampleDistance(const Ray&, float tMax, Rng& rng) const {
+// The per-event form of sampleFlight: the channel is chosen anew for this flight, so the
+// density of the distance is the average of the three channels' (one-sample balance
+// heuristic, as in pbrt-v3 section 15.2.1).
+MediumSample HomogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
   int channel = std::min(int(rng.next1D() * 3.0f), 2);
-  float u = rng.next1D();
-  float st = sigmaT_[channel];
-  float t = st > 0 ? -std::log1p(-u) / st : kInfinity;
-  MediumSample ms;
-  if (t < tMax) {
-    Color tr = transmittance(t);
-    float pdf = (sigmaT_ * tr).average();
-    ms.scattered = true;
-    ms.t = t;
-    ms.weight = pdf > 0 ? tr * sigmaS_ / pdf : Color(0.0f);
-  } else {
-    Color tr = transmittance(tMax);
-    float pdf = tr.average();
-    ms.scattered = false;
-    ms.t = tMax;
-    ms.weight = pdf > 0 ? tr / pdf : Color(0.0f);
-  }
-  return ms;
+  FlightSample fs = sampleFlight(ray, tMax, channel, rng);
+  float pdf = fs.pdf.average();
+  return {fs.scattered, fs.t, pdf > 0 ? fs.f / pdf : Color(0.0f)};
 }
 
 FlightSample HomogeneousMedium::sampleFlight(const Ray&, float tMax, int hero, Rng& rng) const {
   FlightSample fs;
-  float st = sigmaT_[hero];
-  float t = st > 0 ? -std::log1p(-rng.next1D()) / st : kInfinity;
+  float st = sigmaT_[hero], u = rng.next1D();
+  float t = st > 0 ? -std::log1p(-u) / st : kInfinity;
   if (t < tMax) {
     Color tr = transmittance(t);
     fs.scattered = true;
