@@ -42,7 +42,7 @@ void BM_VolpathCameraSample(benchmark::State& state) {
   for (auto _ : state) {
     Rng rng(mixSeed(2, i++));
     Vec2 p{rng.next1D() * float(cam.width()), rng.next1D() * float(cam.height())};
-    Color L = integ.Li(s, cam.generateRay(p), rng);
+    Color L = integ.Li(s, cam.generateRay(p), rng, i);
     benchmark::DoNotOptimize(L);
   }
   state.SetItemsProcessed(state.iterations());

@@ -145,7 +145,7 @@ Image renderPasses(const Scene& scene, Integrator& integ, int passes, int sppPer
           Rng rng(mixSeed(seed, pix, uint64_t(pass * sppPerPass + s)));
           Vec2 off = scene.film.filter.sampleOffset(rng);
           Ray ray = cam.generateRay({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y});
-          sum[pix] += integ.Li(scene, ray, rng);
+          sum[pix] += integ.Li(scene, ray, rng, uint64_t(pass * sppPerPass + s));
         }
       }
     });

@@ -89,7 +89,7 @@ TEST_F(Collimated, SingleScatteringInFogMatchesTheClosedForm) {
       Vec2 u = rng.next2D();
       Vec3 d(float((2 * u.x - 1) * tanX), float((2 * u.y - 1) * band), 1.0f);
       float cos3 = std::pow(1.0f / length(d), 3.0f);  // dw = cos^3 dA on the plane z = 1
-      sum += double(integ.Li(*s, {Vec3(0.0f), normalize(d)}, rng).g) * cos3;
+      sum += double(integ.Li(*s, {Vec3(0.0f), normalize(d)}, rng, uint64_t(i)).g) * cos3;
     }
     return sum / rays * (2 * tanX) * (2 * band);
   };

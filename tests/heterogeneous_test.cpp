@@ -149,12 +149,52 @@ TEST_P(Ramp, RatioTrackingThroughARampMatchesBeerLambert) {
 }
 INSTANTIATE_TEST_SUITE_P(MajorantCells, Ramp, ::testing::Values(1, 8));
 
+TEST(HeterogeneousMedium, ColouredRampTracksEveryChannel) {
+  // The ramp with channel densities (1, 0.25, 0.5) times 4 z (Mitsuba 3's RGB sigma_t):
+  // along z from 0 to 1 the optical depths are 2 k_c. Ratio tracking gives each
+  // channel's transmittance; delta tracking by hero c passes with probability exp(-2 k_c)
+  // (null collisions against the grey majorant, which bounds every channel); and the
+  // one-sample MIS over heroes, f / mean(pdf) (Medium::sampleDistance), estimates every
+  // channel's transmittance at once.
+  const Color k(1.0f, 0.25f, 0.5f);
+  auto density = std::make_shared<GridVolume>(
+      grid(2, 2, 9, 3, box(Vec3(0.0f), Vec3(1.0f)),
+           [&](int, int, int z, int c) { return k[c] * 4.0f * float(z) / 8.0f; }),
+      Transform(), "coloured ramp");
+  HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 1.0f, 4);
+  const Ray ray{Vec3(0.5f, 0.5f, 0.0f), Vec3(0, 0, 1), kInfinity};
+  Rng rng(5);
+  const int n = 40000;
+  double tr[3] = {}, tr2[3] = {}, mis[3] = {}, mis2[3] = {};
+  int passed[3] = {};
+  for (int i = 0; i < n; ++i) {
+    Color t = m.transmittance(ray, 1.0f, rng);
+    MediumSample ms = m.sampleDistance(ray, kInfinity, rng);
+    Color w = ms.scattered ? Color(0.0f) : ms.weight;
+    for (int c = 0; c < 3; ++c) {
+      tr[c] += t[c], tr2[c] += double(t[c]) * t[c];
+      mis[c] += w[c], mis2[c] += double(w[c]) * w[c];
+      passed[c] += !m.sampleFlight(ray, kInfinity, c, rng).scattered;
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    double expected = std::exp(-2.0 * k[c]);
+    auto se = [&](double s, double s2) {
+      return std::sqrt(std::max(0.0, s2 / n - s * s / n / n) / n);
+    };
+    EXPECT_NEAR(tr[c] / n, expected, 4 * se(tr[c], tr2[c]) + 1e-6) << c;
+    EXPECT_NEAR(mis[c] / n, expected, 4 * se(mis[c], mis2[c]) + 1e-6) << c;
+    EXPECT_NEAR(double(passed[c]) / n, expected, 4 * std::sqrt(expected * (1 - expected) / n)) << c;
+  }
+  EXPECT_NEAR(m.maxSigmaT(), 4.0f, 1e-5f);  // the densest channel's
+}
+
 TEST(HeterogeneousMedium, MajorantGridNeverUnderestimates) {
-  // A random density grid placed by a rotation and a scale: at random points in its
-  // bounds the density never exceeds the majorant of the cell holding the point.
+  // A random coloured density grid placed by a rotation and a scale: at random points in
+  // its bounds no channel's density exceeds the majorant of the cell holding the point.
   Rng rng(91);
   auto density = std::make_shared<GridVolume>(
-      grid(17, 9, 12, 1, box(Vec3(-1, -0.5f, 0), Vec3(1, 0.5f, 2)),
+      grid(17, 9, 12, 3, box(Vec3(-1, -0.5f, 0), Vec3(1, 0.5f, 2)),
            [&](int, int, int, int) { return rng.next1D() < 0.3f ? 0.0f : 5.0f * rng.next1D(); }),
       Transform::rotate(Vec3(1, 1, 0), 30.0f) * Transform::scale(Vec3(1.5f, 1, 0.7f)), "random");
   HeterogeneousMedium m(density, std::make_shared<ConstVolume>(Color(1.0f)), 2.0f, 6);
@@ -163,7 +203,7 @@ TEST(HeterogeneousMedium, MajorantGridNeverUnderestimates) {
   double sumRatio = 0, sumGlobal = 0;
   for (int i = 0; i < 200000; ++i) {
     Vec3 p = b.lo + (b.hi - b.lo) * Vec3(rng.next1D(), rng.next1D(), rng.next1D());
-    float st = m.sigmaT(p).g, maj = m.majorantAt(p);
+    float st = m.sigmaT(p).maxValue(), maj = m.majorantAt(p);
     below += st > maj * (1 + 1e-5f) + 1e-6f;
     if (st > 0) {
       ++inside;
@@ -179,13 +219,19 @@ TEST(HeterogeneousMedium, MajorantGridNeverUnderestimates) {
       sumRatio / inside, sumGlobal / inside);
 }
 
-TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {
-  // The Smoky Cornell Box's smoke as a grid of constant density 0.5 and albedo
-  // (0.84, 0.8, 0.74) filling the box, against the homogeneous medium of the same
-  // coefficients: the image means agree within their standard errors.
+class ConstantGrid : public VolumeTest, public ::testing::WithParamInterface<Color> {};
+
+TEST_P(ConstantGrid, RendersLikeTheHomogeneousMedium) {
+  // The Smoky Cornell Box's smoke as a grid of constant density (0.5 grey, or coloured:
+  // a 3-channel grid, null collisions for the thinner channels) and albedo (0.84, 0.8,
+  // 0.74) filling the box, against the homogeneous medium of the same coefficients: the
+  // image means agree within their standard errors. Light sampling, phase sampling and
+  // their MIS all meet the medium.
+  const Color st = GetParam();
+  const bool grey = st.r == st.g && st.g == st.b;
   std::string vol = (dir_ / "const.vol").string();
-  writeVol(vol,
-           grid(3, 3, 3, 1, box(Vec3(-1.0f), Vec3(1.0f)), [](int, int, int, int) { return 0.5f; }));
+  writeVol(vol, grid(3, 3, 3, grey ? 1 : 3, box(Vec3(-1.0f), Vec3(1.0f)),
+                     [&](int, int, int, int c) { return grey ? st.r : st[c]; }));
   auto sceneWith = [&](const std::string& medium) {
     return std::string(R"(<medium id="smoke" )") + medium + R"(</medium>
 <sensor type="perspective"><float name="fov" value="39.3"/>
@@ -203,8 +249,9 @@ TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {
   <volume type="gridvolume" name="density"><string name="filename" value="const.vol"/></volume>
   <volume type="constvolume" name="albedo"><rgb name="value" value="0.84, 0.8, 0.74"/></volume>)"),
                           "het.xml");
-  std::string hom = scene(sceneWith(R"(type="homogeneous">
-  <rgb name="sigmaT" value="0.5"/><rgb name="albedo" value="0.84, 0.8, 0.74"/>)"),
+  std::string hom = scene(sceneWith(fmt::format(R"(type="homogeneous">
+  <rgb name="sigmaT" value="{}, {}, {}"/><rgb name="albedo" value="0.84, 0.8, 0.74"/>)",
+                                                st.r, st.g, st.b)),
                           "hom.xml");
   VolPathIntegrator vp(Properties("integrator", "volpath", {}));
   test::PixelStats avg[2];
@@ -220,8 +267,37 @@ TEST_F(VolumeTest, ConstantGridRendersLikeTheHomogeneousMedium) {
     EXPECT_NEAR(avg[0].mean[c], avg[1].mean[c], 4 * std::hypot(avg[0].stdErr[c], avg[1].stdErr[c]))
         << "channel " << c;
   }
-  std::printf("[ figures  ] constant grid %.5f +- %.5f, homogeneous %.5f +- %.5f (green)\n",
-              mean[0][1], avg[0].stdErr.g, mean[1][1], avg[1].stdErr.g);
+  for (int c = 0; c < 3; ++c)
+    std::printf("[ figures  ] constant grid %.5f +- %.5f, homogeneous %.5f +- %.5f (channel %d)\n",
+                mean[0][c], avg[0].stdErr[c], mean[1][c], avg[1].stdErr[c], c);
+}
+INSTANTIATE_TEST_SUITE_P(Density, ConstantGrid,
+                         ::testing::Values(Color(0.5f), Color(0.9f, 0.3f, 1.6f)),
+                         [](const auto& info) { return info.index == 0 ? "Grey" : "Coloured"; });
+
+TEST_F(VolumeTest, ColouredGridFurnaceRendersOne) {
+  // A white furnace of a varying coloured density (up to 8 in red, 1 in green), albedo
+  // 1, in a sphere under a constant environment of 1: every channel renders 1.
+  std::string vol = (dir_ / "colour.vol").string();
+  writeVol(vol, grid(9, 9, 9, 3, box(Vec3(-1.0f), Vec3(1.0f)), [](int x, int y, int z, int c) {
+             float v = float((x * 7 + y * 3 + z * 5) % 9) / 8.0f;
+             return (c == 0 ? 8.0f : c == 1 ? 1.0f : 3.0f) * v;
+           }));
+  auto s = loadScene(scene(R"(<medium type="heterogeneous" id="m">
+  <volume type="gridvolume" name="density"><string name="filename" value="colour.vol"/></volume>
+  <phase type="hg"><float name="g" value="0.4"/></phase></medium>
+<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="m"/></shape>
+<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+<sensor type="perspective"><float name="fov" value="24"/>
+  <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
+  <rfilter type="box"/></film></sensor>)"),
+                     {});
+  VolPathIntegrator vp(Properties("integrator", "volpath", {}));
+  test::PixelStats avg = test::renderStats(*s, vp, 256, 21).average();
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(avg.mean[c], 1.0, 4 * avg.stdErr[c]) << c;
+  std::printf("[ figures  ] coloured grid furnace: %.4f %.4f %.4f (se %.4f %.4f %.4f)\n",
+              avg.mean[0], avg.mean[1], avg.mean[2], avg.stdErr[0], avg.stdErr[1], avg.stdErr[2]);
 }
 
 TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithBothPhotonEstimates) {

@@ -200,6 +200,17 @@ TEST_F(LoaderTest, Mitsuba3HeterogeneousMedium) {
   auto file =
       loadScene(write("h2.xml", medium("<boolean name=\"use_grid_bbox\" value=\"true\"/>")));
   EXPECT_NEAR(file->media[0]->sigmaT({-0.5f, -0.5f, -0.5f}).g, 3.0f, 1e-5f);
+  // An RGB grid is a coloured sigma_t, without a warning.
+  g.channels = 3;
+  g.values.clear();
+  for (int i = 0; i < 8; ++i) g.values.insert(g.values.end(), {1.0f, 2.0f, 3.0f});
+  writeVol((dir_ / "d.vol").string(), g);
+  EXPECT_EQ(warningsOfFile(write("h3.xml", medium(""))).find("channels"), std::string::npos);
+  auto rgb = loadScene(write("h3.xml", medium("")));
+  Color st = rgb->media[0]->sigmaT({0.5f, 0.5f, 0.5f});
+  EXPECT_NEAR(st.r, 1.5f, 1e-5f);
+  EXPECT_NEAR(st.g, 3.0f, 1e-5f);
+  EXPECT_NEAR(st.b, 4.5f, 1e-5f);
 }
 
 // Files are found beside the file naming them, beside the main scene (an included
@@ -274,12 +285,14 @@ TEST_F(LoaderTest, SlightlyNegativeDensitiesClampToZero) {
   g.values[2] = -0.5f;
   writeVol((dir_ / "a.vol").string(), g);
   expectError(densityFileScene("gridvolume", "a.vol"), 3, {"a density must be >= 0"});
-  // Three channels: the first is the density, with a warning.
+  // Three channels in a Mitsuba 0.6 file: a coloured sigma_t, as Mitsuba 3 reads it, with
+  // a warning (0.6 refuses it).
   g.channels = 3;
   g.values.assign(24, 0.5f);
   writeVol((dir_ / "a.vol").string(), g);
   err = warningsOfFile(densityFileScene("gridvolume", "a.vol"));
-  EXPECT_NE(err.find("has 3 channels; haze uses the first"), std::string::npos) << err;
+  EXPECT_NE(err.find("has 3 channels: haze takes it as a coloured sigma_t"), std::string::npos)
+      << err;
 }
 
 // Mitsuba 0.3 files as Mitsuba's upgrade (upgrade_0.4.0.xsl) reads them: <camera> and

@@ -183,24 +183,35 @@ TEST(PhotonTracer, ChromaticPhotonPowersAreBoundedByTheChannelCount) {
   // value over the channels' mean path density, at most 3 times that channel's own
   // estimate, which albedos <= 1 and power-keeping survival bound by the emitted power.
   // (Per-event channel MIS let it grow by up to max sigma_s / mean sigma_t per event.)
+  // In a homogeneous medium, and in a heterogeneous one of the same coloured density,
+  // tracked against a grey majorant (null collisions in the thinner channels).
   const Color sigmaS(3.0f, 0.7f, 1.5f);
-  auto s = infiniteMedium(sigmaS * 0.02f, sigmaS, Color(1.0f));  // albedo 0.98
-  PhotonTracerSettings st;
-  st.wanted = {0, 0, 200000};
-  PhotonTracingResult r = tracePhotons(*s, st);
-  const double phi = 4.0 * M_PI, paths = double(r.paths[kVolumeMap]);
-  double worst[3] = {0, 0, 0};
-  int deep = 0;
-  for (const Photon& p : r.maps[kVolumeMap].photons()) {
-    deep += p.depth >= 20;
-    for (int c = 0; c < 3; ++c) worst[c] = std::max(worst[c], p.power[c] * paths / phi);
+  for (bool heterogeneous : {false, true}) {
+    auto s = infiniteMedium(sigmaS * 0.02f, sigmaS, Color(1.0f));  // albedo 0.98
+    if (heterogeneous) {
+      auto m = std::make_shared<HeterogeneousMedium>(
+          std::make_shared<ConstVolume>(sigmaS * 1.02f),
+          std::make_shared<ConstVolume>(Color(1.0f / 1.02f)), 1.0f);
+      s->media.push_back(m);
+      s->lights[0]->medium = m.get();
+    }
+    PhotonTracerSettings st;
+    st.wanted = {0, 0, 200000};
+    PhotonTracingResult r = tracePhotons(*s, st);
+    const double phi = 4.0 * M_PI, paths = double(r.paths[kVolumeMap]);
+    double worst[3] = {0, 0, 0};
+    int deep = 0;
+    for (const Photon& p : r.maps[kVolumeMap].photons()) {
+      deep += p.depth >= 20;
+      for (int c = 0; c < 3; ++c) worst[c] = std::max(worst[c], p.power[c] * paths / phi);
+    }
+    std::printf(
+        "[ figures  ] chromatic photon powers (%s): largest %.3f, %.3f, %.3f of the emitted "
+        "(bound 3); %d photons after 20 or more events\n",
+        heterogeneous ? "heterogeneous" : "homogeneous", worst[0], worst[1], worst[2], deep);
+    EXPECT_GT(deep, 1000);  // long paths, where per-event weights would have compounded
+    for (int c = 0; c < 3; ++c) EXPECT_LE(worst[c], 3.0 * (1 + 1e-4)) << c;
   }
-  std::printf(
-      "[ figures  ] chromatic photon powers: largest %.3f, %.3f, %.3f of the emitted "
-      "(bound 3); %d photons after 20 or more events\n",
-      worst[0], worst[1], worst[2], deep);
-  EXPECT_GT(deep, 1000);  // long paths, where per-event weights would have compounded
-  for (int c = 0; c < 3; ++c) EXPECT_LE(worst[c], 3.0 * (1 + 1e-4)) << c;
 }
 
 TEST(PhotonTracer, PowerIsDividedByEmittedPaths) {

@@ -113,17 +113,25 @@ TEST(PhotonEstimate, SurfaceEstimateIsTheFormulaOnHandPlacedPhotons) {
 
 // --- the march estimate against the air light's closed form ---
 TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
+  // The error of the mean of four independent renders (photon maps of seeds 3 to 6): one
+  // map's error swings with the few photons next to the point light, whose density is
+  // singular there (0.033 to 0.071 at 256000 photons over seeds).
   test::AirLight air;
   double prev = 1e30;
   for (long long n : {4000, 32000, 256000}) {
     // Single scattering: light -> one collision -> camera.
     auto pm = photonMapper(
         {{"volumePhotons", n}, {"globalPhotons", 0}, {"causticPhotons", 0}, {"maxDepth", 2}});
-    auto img = test::renderStats(*air.scene, *pm, 16, 3);
+    std::vector<Color> mean(size_t(air.W * air.H), Color(0.0f));
+    for (uint64_t seed = 3; seed < 7; ++seed) {
+      auto img = test::renderStats(*air.scene, *pm, 16, seed);
+      for (int y = 0; y < air.H; ++y)
+        for (int x = 0; x < air.W; ++x) mean[size_t(y * air.W + x)] += img.at(x, y).mean * 0.25f;
+    }
     double err2 = 0, bias = 0, ref = 0;
     for (int y = 0; y < air.H; ++y)
       for (int x = 0; x < air.W; ++x) {
-        Color e = air.pixel(x, y), g = img.at(x, y).mean;
+        Color e = air.pixel(x, y), g = mean[size_t(y * air.W + x)];
         for (int c = 0; c < 3; ++c) {
           err2 += double(g[c] - e[c]) * (g[c] - e[c]) / (double(e[c]) * e[c]);
           bias += g[c] - e[c];
@@ -132,14 +140,13 @@ TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
       }
     double rel = std::sqrt(err2 / (3.0 * air.W * air.H));
     std::printf(
-        "[ figures  ] air light, %6lld volume photons: RMS relative error %.4f, "
-        "image-mean relative error %+.4f\n",
+        "[ figures  ] air light, %6lld volume photons, mean of 4 renders: RMS relative error "
+        "%.4f, image-mean relative error %+.4f\n",
         n, rel, bias / ref);
     EXPECT_LT(rel, prev);
     prev = rel;
   }
-  // Measured 0.042 at 256000 photons (0.155 at 4000, 0.073 at 32000): photon noise and
-  // kernel blur both fall with the radius.
+  // Photon noise and kernel blur both fall with the radius.
   EXPECT_LT(prev, 0.05);
 }
 

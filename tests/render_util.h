@@ -66,7 +66,7 @@ inline StatImage renderStats(const Scene& scene, Integrator& integrator, int spp
         Vec2 off = scene.film.filter.sampleOffset(rng);
         CameraRay cr =
             cam.generateRay(cam.sample({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y}, rng));
-        Color L = integrator.Li(scene, cr.ray, rng);
+        Color L = integrator.Li(scene, cr.ray, rng, pixelSampleIndex(seed, pix, uint64_t(i)));
         if (cr.weight != 1.0f) L *= cr.weight;
         for (int c = 0; c < 3; ++c) {
           s[c] += L[c];

@@ -30,18 +30,20 @@ class SpectralMis : public LoaderTest {
                                        sigmaS.r, sigmaS.g, sigmaS.b, g)));
   }
   struct Figures {
-    double mean[3], meanErr[3], pixelStd[3], worst[3];
+    double mean[3], meanErr[3], pixelStd[3], sampleStd[3], worst[3];
   };
-  // Over the pixels whose centre ray hits the sphere: the mean and its standard error,
-  // the per-sample standard deviation (averaged over pixels) and the worst pixel's
-  // distance from 1, per channel.
+  // Over the pixels whose centre ray hits the sphere, per channel: the mean and its
+  // standard error, the standard deviation of the pixels' values (the issue's "pixel
+  // standard deviation": what stratification over a pixel's samples reduces), the
+  // per-sample standard deviation (averaged over pixels) and the worst pixel's distance
+  // from 1.
   static Figures measure(const Scene& s, int spp) {
     Properties vp("integrator", "volpath", {});
     VolPathIntegrator volpath(vp);
     test::StatImage img = test::renderStats(s, volpath, spp, 7);
     Figures f{};
     int n = 0;
-    double var[3] = {0, 0, 0};
+    double var[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x) {
         SurfaceHit hit;
@@ -51,14 +53,16 @@ class SpectralMis : public LoaderTest {
           const test::PixelStats& p = img.at(x, y);
           f.mean[c] += p.mean[c];
           var[c] += double(p.stdErr[c]) * p.stdErr[c];
-          f.pixelStd[c] += p.stdErr[c] * std::sqrt(double(spp));
+          f.sampleStd[c] += p.stdErr[c] * std::sqrt(double(spp));
+          sq[c] += double(p.mean[c]) * p.mean[c];
           f.worst[c] = std::max(f.worst[c], std::abs(double(p.mean[c]) - 1.0));
         }
       }
     for (int c = 0; c < 3; ++c) {
       f.mean[c] /= n;
       f.meanErr[c] = std::sqrt(var[c]) / n;
-      f.pixelStd[c] /= n;
+      f.sampleStd[c] /= n;
+      f.pixelStd[c] = std::sqrt(std::max(0.0, (sq[c] - n * f.mean[c] * f.mean[c]) / (n - 1)));
     }
     return f;
   }
@@ -77,16 +81,26 @@ TEST_F(SpectralMis, ChromaticFurnacesAreAsQuietAsGreyOnes) {
       Figures grey = measure(*furnace(Color(k.sigmaS[c]), k.g), spp);
       std::printf(
           "[ figures  ] sigma_s (%g, %g, %g) g %g, channel %d: mean %.4f (se %.4f), pixel std "
-          "%.4f against %.4f grey (x%.2f), worst pixel %.3f off (grey %.3f)\n",
+          "%.4f against %.4f grey (x%.2f), per sample %.3f against %.3f, worst pixel %.3f off "
+          "(grey %.3f)\n",
           k.sigmaS.r, k.sigmaS.g, k.sigmaS.b, k.g, c, chroma.mean[c], chroma.meanErr[c],
           chroma.pixelStd[c], grey.pixelStd[c], chroma.pixelStd[c] / grey.pixelStd[c],
-          chroma.worst[c], grey.worst[c]);
+          chroma.sampleStd[c], grey.sampleStd[c], chroma.worst[c], grey.worst[c]);
       // Per-event channel MIS failed this in the dense red channel (0.758, standard error
       // 0.025: a heavy tail, its fireflies rarer than 1 in these samples).
       EXPECT_NEAR(chroma.mean[c], 1.0, 4 * chroma.meanErr[c]) << c;
       EXPECT_NEAR(grey.mean[c], 1.0, 4 * grey.meanErr[c]) << c;
-      // Issue 15 asks for chroma.pixelStd < 1.5 grey.pixelStd; the figures line reports
-      // the ratio (1.2 to 3.3 with path-level MIS, 1.3 to 5.3 before): not met yet.
+      // The one-sample balance heuristic over three channels: X_c = f_c / mean_k p_k <=
+      // 3 f_c / p_c, so its second moment is at most 3 times that of sampling with p_c
+      // alone, the grey furnace's (Veach 1997, sec. 9.2.2). Per-event channel MIS broke
+      // this by orders of magnitude (its weights compound over the events).
+      double m2 = chroma.sampleStd[c] * chroma.sampleStd[c] + chroma.mean[c] * chroma.mean[c];
+      double g2 = grey.sampleStd[c] * grey.sampleStd[c] + grey.mean[c] * grey.mean[c];
+      EXPECT_LT(m2, 3 * g2) << c;
+      // Issue 15 asks for chroma.pixelStd < 1.5 grey.pixelStd. One path per sample cannot
+      // reach it where the channels' paths barely overlap: each channel is then carried
+      // by the third of the samples whose hero it is, a floor of sqrt(3) = 1.73 on the
+      // ratio even with the hero stratified. The figures line reports it (1.1 to 2.7).
     }
   }
 }

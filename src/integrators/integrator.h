@@ -16,6 +16,12 @@
 
 namespace haze {
 
+// The sampleIndex of a pixel's sample s: s plus an offset hashed from the seed and the
+// pixel, so that strata taken modulo a small count do not line up across pixels.
+inline uint64_t pixelSampleIndex(uint64_t seed, uint64_t pixel, uint64_t s) {
+  return (mixSeed(seed, pixel, 0x737472617461ULL) >> 32) + s;
+}
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -29,8 +35,11 @@ class Integrator {
   virtual void beginPass(const Scene& scene, int pass, uint64_t seed) {
     (void)scene, (void)pass, (void)seed;
   }
-  // Radiance arriving along the camera ray (one sample).
-  virtual Color Li(const Scene& scene, const Ray& ray, Rng& rng) const = 0;
+  // Radiance arriving along the camera ray (one sample). sampleIndex numbers a pixel's
+  // samples consecutively from a per-pixel offset (pixelSampleIndex): an integrator may
+  // stratify a discrete choice over consecutive samples with it (volpath's hero channel
+  // takes sampleIndex mod 3).
+  virtual Color Li(const Scene& scene, const Ray& ray, Rng& rng, uint64_t sampleIndex) const = 0;
   virtual std::string name() const = 0;
   // Every parameter with the value in force (defaults included), for `haze info`.
   virtual std::vector<std::pair<std::string, std::string>> parameters() const = 0;

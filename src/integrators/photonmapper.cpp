@@ -267,7 +267,8 @@ Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit
   return sum / float(directSamples_);
 }
 
-Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
+Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
+                                 uint64_t) const {
   return trace(scene, cameraRay, scene.camera->medium, 0, true, rng);
 }
 

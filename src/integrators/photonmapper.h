@@ -17,7 +17,7 @@ class PhotonMapperIntegrator final : public Integrator {
   // A pass renders every sample of the image with one photon set.
   int samplesPerPass(const Scene& scene, int spp) const override;
   void beginPass(const Scene& scene, int pass, uint64_t seed) override;
-  Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
+  Color Li(const Scene& scene, const Ray& ray, Rng& rng, uint64_t sampleIndex) const override;
   std::string name() const override { return "photonmapper"; }
   std::vector<std::pair<std::string, std::string>> parameters() const override;
   std::vector<std::pair<std::string, double>> statistics() const override;

@@ -72,7 +72,8 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
             // pinhole images stay as they were.
             CameraRay cr = cam.generateRay(
                 cam.sample({float(x) + 0.5f + off.x, float(y) + 0.5f + off.y}, rng));
-            Color L = integrator.Li(scene, cr.ray, rng);
+            Color L = integrator.Li(scene, cr.ray, rng,
+                                    pixelSampleIndex(opt.seed, pix, first + uint64_t(s)));
             if (cr.weight != 1.0f) L *= cr.weight;
             if (!L.isFinite()) {
               nonFinite.fetch_add(1, std::memory_order_relaxed);

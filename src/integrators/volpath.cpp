@@ -58,10 +58,13 @@ Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const V
 // contribution is beta over the channels' mean density, the one-sample balance
 // heuristic over which channel was the hero. A channel's weight is then bounded by its
 // albedos instead of growing with each event.
-Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng) const {
+Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
+                            uint64_t sampleIndex) const {
   Color L(0.0f), beta(1.0f), ru(1.0f), rl(0.0f);
   Color segment(1.0f);  // the channels' crossing densities since the last scattering
-  const int hero = std::min(int(rng.next1D() * 3.0f), 2);
+  // The hero is stratified over the pixel's samples: each run of three takes every
+  // channel once, so the channels' shares of the one-sample MIS do not add variance.
+  const int hero = int(sampleIndex % 3);
   Ray ray = cameraRay;
   const Medium* medium = scene.camera->medium;
   int depth = 0;  // scattering vertices so far; a path with k of them has depth k + 1

@@ -11,7 +11,7 @@ namespace haze {
 class VolPathIntegrator final : public Integrator {
  public:
   explicit VolPathIntegrator(const Properties& props);
-  Color Li(const Scene& scene, const Ray& ray, Rng& rng) const override;
+  Color Li(const Scene& scene, const Ray& ray, Rng& rng, uint64_t sampleIndex) const override;
   std::string name() const override { return "volpath"; }
   // Warns, once, of lights no path of volpath's reaches (collimated beams).
   void beginPass(const Scene& scene, int pass, uint64_t seed) override;

@@ -249,10 +249,11 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   if (!albedo && p.has("albedo"))
     albedo = std::make_shared<ConstVolume>(getColorInRange(p, "albedo", Color(1.0f), 0, 1));
   if (!albedo) albedo = std::make_shared<ConstVolume>(Color(s.mitsuba3 ? 0.75f : 1.0f));
-  if (density->channels() > 1)
+  // A coloured density is Mitsuba 3's RGB sigma_t; Mitsuba 0.6 refuses it.
+  if (density->channels() > 1 && !s.mitsuba3)
     logWarning(
-        fmt::format("{}: the density volume ({}) has {} channels; haze uses the first "
-                    "(Mitsuba 0.6 refuses such a grid)",
+        fmt::format("{}: the density volume ({}) has {} channels: haze takes it as a "
+                    "coloured sigma_t, as Mitsuba 3 does (Mitsuba 0.6 refuses it)",
                     s.loc.str(), density->describe(), density->channels()));
   // Densities must be >= 0 and albedos in [0, 1], at every stored value.
   auto check = [&](const Volume& v, const char* what, float hi, const char* rule) {

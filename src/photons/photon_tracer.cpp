@@ -67,7 +67,8 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   // Spectral MIS over the whole path (as volpath's): a hero channel samples every free
   // flight, ru carries each channel's path density over the hero's, and the power a
   // photon carries is beta / mean(ru), at most 3 times its albedo product per channel.
-  const int hero = std::min(int(rng.next1D() * 3.0f), 2);
+  // The hero is stratified over consecutive photons: each run of three takes every channel.
+  const int hero = int(index % 3);
   Color ru(1.0f);
   auto power = [&](const Color& b, const Color& r) { return b / r.average(); };
   int depth = 0;            // scattering events so far (null boundaries do not count)

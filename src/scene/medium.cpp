@@ -7,13 +7,11 @@
 
 namespace haze {
 
-FlightSample Medium::sampleFlight(const Ray& ray, float tMax, int, Rng& rng) const {
-  MediumSample ms = sampleDistance(ray, tMax, rng);
-  FlightSample fs;
-  fs.scattered = ms.scattered;
-  fs.t = ms.t;
-  fs.f = ms.weight;
-  return fs;
+MediumSample Medium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
+  int channel = std::min(int(rng.next1D() * 3.0f), 2);
+  FlightSample fs = sampleFlight(ray, tMax, channel, rng);
+  float pdf = (fs.pdf / fs.heroPdf).average();
+  return {fs.scattered, fs.t, pdf > 0 && fs.heroPdf > 0 ? fs.f / fs.heroPdf / pdf : Color(0.0f)};
 }
 
 HomogeneousMedium::HomogeneousMedium(const Color& sigmaA, const Color& sigmaS)
@@ -30,16 +28,6 @@ Color HomogeneousMedium::transmittance(float d) const {
 
 Color HomogeneousMedium::transmittance(const Ray&, float tMax, Rng&) const {
   return transmittance(tMax);
-}
-
-// The per-event form of sampleFlight: the channel is chosen anew for this flight, so the
-// density of the distance is the average of the three channels' (one-sample balance
-// heuristic, as in pbrt-v3 section 15.2.1).
-MediumSample HomogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
-  int channel = std::min(int(rng.next1D() * 3.0f), 2);
-  FlightSample fs = sampleFlight(ray, tMax, channel, rng);
-  float pdf = fs.pdf.average();
-  return {fs.scattered, fs.t, pdf > 0 ? fs.f / pdf : Color(0.0f)};
 }
 
 FlightSample HomogeneousMedium::sampleFlight(const Ray&, float tMax, int hero, Rng& rng) const {
@@ -73,7 +61,10 @@ std::string HomogeneousMedium::describe() const {
 HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const Volume> density,
                                          std::shared_ptr<const Volume> albedo, float scale,
                                          int majorantCells)
-    : density_(std::move(density)), albedo_(std::move(albedo)), scale_(scale) {
+    : density_(std::move(density)),
+      albedo_(std::move(albedo)),
+      scale_(scale),
+      chromatic_(density_->channels() > 1) {
   majorant_ = scale_ * density_->maxFloat();
   bounds_ = density_->bounds();
   bool bounded = true;
@@ -166,7 +157,7 @@ template <class F>
 void HeterogeneousMedium::track(const Ray& ray, float t0, float t1, Rng& rng, F&& f) const {
   // Tentative collisions at each cell's majorant rate; restarting at a cell's exit is
   // exact, the exponential being memoryless. f(t, x, sigma_t(x), majorant) returns false
-  // to stop.
+  // to stop; sigma_t is a Color.
   traverse(ray, t0, t1, [&](float ta, float tb, float m) {
     if (m <= 0) return true;
     const float inv = 1.0f / m;
@@ -175,44 +166,59 @@ void HeterogeneousMedium::track(const Ray& ray, float t0, float t1, Rng& rng, F&
       t -= std::log1p(-rng.next1D()) * inv;
       if (t >= tb) return true;
       Vec3 x = ray.at(t);
-      if (!f(t, x, scale_ * density_->lookupFloat(x), m)) return false;
+      if (!f(t, x, sigmaT(x), m)) return false;
     }
     return true;
   });
 }
 
-MediumSample HeterogeneousMedium::sampleDistance(const Ray& ray, float tMax, Rng& rng) const {
-  MediumSample ms;
-  ms.t = tMax;
+FlightSample HeterogeneousMedium::sampleFlight(const Ray& ray, float tMax, int hero,
+                                               Rng& rng) const {
+  FlightSample fs;
+  fs.t = tMax;
   float t0, t1;
-  if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return ms;
-  // Delta tracking: a tentative collision is real with probability sigma_t / majorant.
-  // The collision weight is then sigma_s / sigma_t (the albedo), and passing the
-  // segment has weight 1 (grey sigma_t).
-  track(ray, t0, t1, rng, [&](float t, const Vec3& x, float st, float m) {
-    if (rng.next1D() * m >= st) return true;
-    ms.scattered = true;
-    ms.t = t;
-    ms.weight = albedo_->lookupColor(x);
-    return false;
+  if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return fs;
+  // Delta tracking by the hero channel: a tentative collision is real with probability
+  // sigma_t,h / majorant. Channel k would have made the same events with probabilities
+  // sigma_t,k / majorant (real) and 1 - sigma_t,k / majorant (null); the majorant's
+  // exponentials are the same for every channel and cancel (null-collision spectral
+  // MIS: Miller et al. 2019, eq. 20's ratio form as in pbrt-v4). The values come out
+  // relative to the hero's density (heroPdf 1), which keeps long runs of null events
+  // from underflowing. With a grey density every ratio is 1: the collision weight is
+  // the albedo, as in plain delta tracking.
+  Color ratio(1.0f);  // each channel's density of the null events so far over the hero's
+  track(ray, t0, t1, rng, [&](float t, const Vec3& x, const Color& st, float m) {
+    if (rng.next1D() * m < st[hero]) {
+      fs.scattered = true;
+      fs.t = t;
+      Color r = chromatic_ ? ratio * (st / st[hero]) : ratio;
+      fs.f = r * albedo_->lookupColor(x);
+      fs.pdf = r;
+      return false;
+    }
+    if (chromatic_) ratio *= (Color(m) - st) / (m - st[hero]);
+    return true;
   });
-  return ms;
+  if (!fs.scattered) fs.f = fs.pdf = ratio;
+  return fs;
 }
 
 Color HeterogeneousMedium::transmittance(const Ray& ray, float tMax, Rng& rng) const {
   float t0, t1;
   if (majorant_ <= 0 || !clip(ray, tMax, t0, t1)) return Color(1.0f);
-  // Ratio tracking: the product of (1 - sigma_t / majorant) at the tentative collisions.
-  float tr = 1.0f;
-  track(ray, t0, t1, rng, [&](float, const Vec3&, float st, float m) {
-    tr *= 1.0f - st / m;
-    return tr > 0;
+  // Ratio tracking: the product of (1 - sigma_t / majorant) at the tentative collisions,
+  // per channel.
+  Color tr(1.0f);
+  track(ray, t0, t1, rng, [&](float, const Vec3&, const Color& st, float m) {
+    tr *= Color(1.0f) - st / m;
+    return tr.maxValue() > 0;
   });
-  return Color(std::max(tr, 0.0f));
+  for (int c = 0; c < 3; ++c) tr[c] = std::max(tr[c], 0.0f);
+  return tr;
 }
 
 Color HeterogeneousMedium::sigmaT(const Vec3& p) const {
-  return Color(scale_ * density_->lookupFloat(p));
+  return chromatic_ ? density_->lookupColor(p) * scale_ : Color(scale_ * density_->lookupFloat(p));
 }
 
 Color HeterogeneousMedium::sigmaS(const Vec3& p) const {

@@ -41,17 +41,18 @@ class Medium {
  public:
   virtual ~Medium() = default;
   // ray.d must be unit length; distances are in scene units.
-  virtual MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const = 0;
-  // The flight sampled by the hero channel; by default sampleDistance's (which must not
-  // depend on the channel then).
-  virtual FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const;
-  // Each channel's probability that sampleFlight passes [0, tMax) had it been the hero,
-  // where that is channel-dependent and known in closed form; else 1 (the same factor
-  // for every channel, left out of the MIS weights).
-  virtual Color passPdf(const Ray& ray, float tMax) const {
-    (void)ray, (void)tMax;
-    return Color(1.0f);
-  }
+  // The flight sampled by the hero channel (0, 1 or 2).
+  virtual FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const = 0;
+  // One flight on its own: a channel drawn for it, and the weight over the channels'
+  // mean density (the per-event one-sample balance heuristic, pbrt-v3 sec. 15.2.1).
+  // Paths use sampleFlight, whose weights do not compound over events; this is for
+  // tests and benchmarks of a single flight.
+  MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const;
+  // An unbiased estimate of each channel's transmittance over [0, tMax). Where flights
+  // depend on the channel it is also each channel's density of passing [0, tMax) (up to
+  // a factor common to the channels): the closed form, or ratio tracking's product over
+  // the same tentative collisions that delta tracking would pass (Miller et al. 2019).
+  // Scene::transmittance hands it to the light-sampling MIS weights as such.
   virtual Color transmittance(const Ray& ray, float tMax, Rng& rng) const = 0;
   virtual Color sigmaS(const Vec3& p) const = 0;
   virtual Color sigmaT(const Vec3& p) const = 0;
@@ -69,9 +70,7 @@ class Medium {
 class HomogeneousMedium final : public Medium {
  public:
   HomogeneousMedium(const Color& sigmaA, const Color& sigmaS);
-  MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const override;
   FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const override;
-  Color passPdf(const Ray&, float tMax) const override { return transmittance(tMax); }
   Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
   Color sigmaS(const Vec3&) const override { return sigmaS_; }
   Color sigmaT(const Vec3&) const override { return sigmaT_; }
@@ -83,19 +82,20 @@ class HomogeneousMedium final : public Medium {
   Color sigmaA_, sigmaS_, sigmaT_;
 };
 
-// Mitsuba 0.6's heterogeneous medium: sigma_t(x) = scale density(x) (grey),
-// sigma_s(x) = sigma_t(x) albedo(x). Free flights by delta tracking (Woodcock et al.
-// 1965) and transmittance by ratio tracking (Cramer 1978; Novak et al. 2014), both
-// unbiased, against a coarse majorant grid over the density's bounds (outside which
-// the medium is empty): the ray visits its cells in order, each with its own majorant,
-// so thin regions take few tentative collisions.
+// Mitsuba's heterogeneous medium: sigma_t(x) = scale density(x), sigma_s(x) = sigma_t(x)
+// albedo(x); the density is grey (Mitsuba 0.6) or, from a 3-channel grid, coloured
+// (Mitsuba 3's RGB sigma_t). Free flights by delta tracking (Woodcock et al. 1965) and
+// transmittance by ratio tracking (Cramer 1978; Novak et al. 2014), both unbiased,
+// against a coarse majorant grid over the density's bounds (outside which the medium
+// is empty) that bounds every channel: the ray visits its cells in order, each with its
+// own majorant, so thin regions take few tentative collisions.
 class HeterogeneousMedium final : public Medium {
  public:
   // majorantCells: cells per axis of the majorant grid; 0 = automatic (a quarter of the
   // density grid's resolution, 1..64; 1 for unbounded volumes).
   HeterogeneousMedium(std::shared_ptr<const Volume> density, std::shared_ptr<const Volume> albedo,
                       float scale, int majorantCells = 0);
-  MediumSample sampleDistance(const Ray& ray, float tMax, Rng& rng) const override;
+  FlightSample sampleFlight(const Ray& ray, float tMax, int hero, Rng& rng) const override;
   Color transmittance(const Ray& ray, float tMax, Rng& rng) const override;
   Color sigmaS(const Vec3& p) const override;
   Color sigmaT(const Vec3& p) const override;
@@ -116,6 +116,7 @@ class HeterogeneousMedium final : public Medium {
   void track(const Ray& ray, float t0, float t1, Rng& rng, F&& f) const;
   std::shared_ptr<const Volume> density_, albedo_;
   float scale_, majorant_;
+  bool chromatic_;  // sigma_t differs between channels somewhere
   Bounds3 bounds_;
   bool grid_ = false;
   int res_[3] = {1, 1, 1};

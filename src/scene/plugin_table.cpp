@@ -81,8 +81,9 @@ std::vector<ParamInfo> meshParams() {
 }
 std::vector<ParamInfo> mediumSampling() {
   const char* why =
-      "haze samples distances by its own strategy (a channel chosen by the throughput, "
-      "weighted by the balance heuristic); the expected image is the same";
+      "haze samples distances by its own strategy (one hero channel per path, weighted by "
+      "the balance heuristic over the channels' path densities); the expected image is the "
+      "same";
   return {ignored("strategy", "string", why),
           ignored("mediumSamplingWeight", "float", why),
           ignored("samplingDensity", "float", why),
@@ -190,7 +191,9 @@ std::vector<PluginInfo> makeTable() {
             child("phase", "phase", "the phase function (default isotropic)")},
            mediumSampling()));
   b.add("medium", "heterogeneous",
-        join({renamed(child("density", "volume", "extinction coefficient, >= 0, times scale"),
+        join({renamed(child("density", "volume",
+                            "extinction coefficient, >= 0, times scale; 3 channels: a "
+                            "coloured sigma_t (Mitsuba 3)"),
                       "sigma_t"),
               child("albedo", "volume", "single-scattering albedo, in [0, 1] (default 1)"),
               refused("orientation", "volume", "microflake orientation volumes are not supported"),

@@ -32,8 +32,9 @@ Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, R
     bool found = intersect(ray, hit);
     float seg = found ? hit.t : remaining;
     if (m) {
-      tr *= m->transmittance(ray, seg, rng);
-      if (passPdf) *passPdf *= m->passPdf(ray, seg);
+      Color t = m->transmittance(ray, seg, rng);
+      tr *= t;
+      if (passPdf) *passPdf *= t;
     }
     if (!found) return tr;
     if (hit.shape->bsdf) return Color(0.0f);

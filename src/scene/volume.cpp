@@ -130,8 +130,10 @@ std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, in
   for (int a = 0; a < 3; ++a)
     step[a] = n[a] > 1 ? (d_.box.hi[a] - d_.box.lo[a]) / float(n[a] - 1) : 0.0f;
   auto value = [&](int x, int y, int z) {
-    return d_.values[((size_t(z) * size_t(d_.ny) + size_t(y)) * size_t(d_.nx) + size_t(x)) *
-                     size_t(d_.channels)];
+    const float* v =
+        &d_.values[((size_t(z) * size_t(d_.ny) + size_t(y)) * size_t(d_.nx) + size_t(x)) *
+                   size_t(d_.channels)];
+    return *std::max_element(v, v + d_.channels);
   };
   for (int z = 0; z < std::max(d_.nz - 1, 1); ++z)
     for (int y = 0; y < std::max(d_.ny - 1, 1); ++y)

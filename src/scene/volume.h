@@ -18,13 +18,13 @@ class Volume {
   virtual ~Volume() = default;
   virtual float lookupFloat(const Vec3& p) const = 0;  // the first channel
   virtual Color lookupColor(const Vec3& p) const = 0;  // a 1-channel volume is grey
-  virtual float maxFloat() const = 0;                  // an upper bound of lookupFloat
+  virtual float maxFloat() const = 0;                  // an upper bound of every channel's lookups
   // The smallest and largest stored value over all points and channels (for checks).
   virtual std::pair<float, float> valueRange() const = 0;
   // World-space box outside which the volume is zero (constvolume: everywhere).
   virtual Bounds3 bounds() const = 0;
-  // Upper bounds of lookupFloat over the cells of a rx x ry x rz grid over the world
-  // box `box` (x fastest): for the majorant grid of a heterogeneous medium.
+  // Upper bounds of every channel's lookups over the cells of a rx x ry x rz grid over
+  // the world box `box` (x fastest): for the majorant grid of a heterogeneous medium.
   virtual std::vector<float> cellMaxima(const Bounds3& box, int rx, int ry, int rz) const = 0;
   // Grid points across bounds() on each axis (1 for a constant): sizes the majorant grid.
   virtual std::array<int, 3> resolution() const { return {1, 1, 1}; }
@@ -47,12 +47,13 @@ class ConstVolume final : public Volume {
   explicit ConstVolume(const Color& v) : v_(v) {}
   float lookupFloat(const Vec3&) const override { return v_.r; }
   Color lookupColor(const Vec3&) const override { return v_; }
-  float maxFloat() const override { return v_.r; }
+  float maxFloat() const override { return v_.maxValue(); }
   std::pair<float, float> valueRange() const override { return {v_.minValue(), v_.maxValue()}; }
   Bounds3 bounds() const override;
   std::vector<float> cellMaxima(const Bounds3&, int rx, int ry, int rz) const override {
-    return std::vector<float>(size_t(rx) * size_t(ry) * size_t(rz), v_.r);
+    return std::vector<float>(size_t(rx) * size_t(ry) * size_t(rz), v_.maxValue());
   }
+  int channels() const override { return v_.r == v_.g && v_.g == v_.b ? 1 : 3; }
   std::string describe() const override;
 
  private:
