@@ -120,12 +120,11 @@ TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
 
 // --- convergence to volpath on the Smoky Cornell Box ---
 std::unique_ptr<PhotonMapperIntegrator> beamMapper(long long photons, float alpha = 0.5f) {
-  Properties p("integrator", "photonmapper", {});
-  p.set("volumeEstimate", Properties::Kind::String, std::string("beam"), {});
-  p.set("volumePhotons", Properties::Kind::Integer, photons, {});
-  p.set("globalPhotons", Properties::Kind::Integer, photons, {});
-  p.set("alpha", Properties::Kind::Float, double(alpha), {});
-  return std::make_unique<PhotonMapperIntegrator>(p);
+  PhotonMapperSettings s;
+  s.volumeEstimate = "beam";
+  s.volumePhotons = s.globalPhotons = uint64_t(photons);
+  s.alpha = alpha;
+  return std::make_unique<PhotonMapperIntegrator>(s);
 }
 
 // The mean of `passes` passes of sppPerPass samples each, every pass with new photons.

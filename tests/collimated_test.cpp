@@ -94,15 +94,14 @@ TEST_F(Collimated, SingleScatteringInFogMatchesTheClosedForm) {
     return sum / rays * (2 * tanX) * (2 * band);
   };
   for (const char* direct : {"photons", "sampled"}) {
-    Properties p("integrator", "photonmapper", {});
-    p.set("volumePhotons", Properties::Kind::Integer, 4000LL, {});
-    p.set("globalPhotons", Properties::Kind::Integer, 0LL, {});
-    p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
-    p.set("maxDepth", Properties::Kind::Integer, 2LL, {});
-    p.set("volumeEstimate", Properties::Kind::String, std::string("beam"), {});
-    p.set("beamRadii", Properties::Kind::String, std::string("fixed"), {});
-    p.set("volumeDirect", Properties::Kind::String, std::string(direct), {});
-    p.set("volumeLookupRadius", Properties::Kind::Float, double(0.05f / R), {});
+    PhotonMapperSettings p;
+    p.volumePhotons = 4000;
+    p.globalPhotons = p.causticPhotons = 0;
+    p.maxDepth = 2;
+    p.volumeEstimate = "beam";
+    p.beamRadii = "fixed";
+    p.volumeDirect = direct;
+    p.volumeLookupRadius = 0.05f / R;
     PhotonMapperIntegrator pm(p);
     const int runs = 8;
     double m = 0, m2 = 0;

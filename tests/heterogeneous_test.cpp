@@ -329,10 +329,9 @@ TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithBothPhotonEstimates)
   auto homScene = loadScene(homPath, {{"res", "20"}});
   auto hetScene = loadScene(hetPath, {{"res", "20"}});
   for (const char* estimate : {"march", "beam"}) {
-    Properties p("integrator", "photonmapper", {});
-    p.set("volumeEstimate", Properties::Kind::String, std::string(estimate), {});
-    p.set("volumePhotons", Properties::Kind::Integer, 50000LL, {});
-    p.set("globalPhotons", Properties::Kind::Integer, 50000LL, {});
+    PhotonMapperSettings p;
+    p.volumeEstimate = estimate;
+    p.volumePhotons = p.globalPhotons = 50000;
     auto renderWith = [&](const Scene& s, uint64_t seed) {
       PhotonMapperIntegrator pm(p);
       return render(s, pm, 32, seed);
@@ -395,11 +394,10 @@ TEST(Smoke, PhotonMappedSmokeConvergesToVolPath) {
   for (const char* estimate : {"march", "beam"}) {
     double prev = 1e30;
     for (long long n : {8000LL, 32000LL, 128000LL}) {
-      Properties p("integrator", "photonmapper", {});
-      p.set("volumeEstimate", Properties::Kind::String, std::string(estimate), {});
-      p.set("volumePhotons", Properties::Kind::Integer, n, {});
-      p.set("globalPhotons", Properties::Kind::Integer, n, {});
-      p.set("causticPhotons", Properties::Kind::Integer, 0LL, {});
+      PhotonMapperSettings p;
+      p.volumeEstimate = estimate;
+      p.volumePhotons = p.globalPhotons = uint64_t(n);
+      p.causticPhotons = 0;
       PhotonMapperIntegrator pm(p);
       ImageDiff d = compareImages(render(*scene, pm, 64, 2), ref, nullptr);
       std::printf(

@@ -20,13 +20,12 @@
 namespace haze {
 namespace {
 
-std::unique_ptr<PhotonMapperIntegrator> photonMapper(
-    const std::vector<std::pair<std::string, long long>>& ints,
-    const std::vector<std::pair<std::string, std::string>>& strings = {}) {
-  Properties p("integrator", "photonmapper", {});
-  for (const auto& [k, v] : ints) p.set(k, Properties::Kind::Integer, v, {});
-  for (const auto& [k, v] : strings) p.set(k, Properties::Kind::String, v, {});
-  return std::make_unique<PhotonMapperIntegrator>(p);
+// A photon mapper of the default settings as `set` changes them.
+template <class F>
+std::unique_ptr<PhotonMapperIntegrator> photonMapper(F&& set) {
+  PhotonMapperSettings s;
+  set(s);
+  return std::make_unique<PhotonMapperIntegrator>(s);
 }
 
 // --- the estimates on hand-placed photons ---
@@ -120,8 +119,12 @@ TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
   double prev = 1e30;
   for (long long n : {4000, 32000, 256000}) {
     // Single scattering: light -> one collision -> camera.
-    auto pm = photonMapper(
-        {{"volumePhotons", n}, {"globalPhotons", 0}, {"causticPhotons", 0}, {"maxDepth", 2}});
+    auto pm = photonMapper([&](PhotonMapperSettings& s) {
+      s.volumePhotons = n;
+      s.globalPhotons = 0;
+      s.causticPhotons = 0;
+      s.maxDepth = 2;
+    });
     std::vector<Color> mean(size_t(air.W * air.H), Color(0.0f));
     for (uint64_t seed = 3; seed < 7; ++seed) {
       auto img = test::renderStats(*air.scene, *pm, 16, seed);
@@ -155,9 +158,13 @@ TEST(PhotonMapper, AirLightSampledSingleScatteringIsUnbiased) {
   // left out: the march with light sampling at each step is then an unbiased estimate,
   // within its standard error of the closed form.
   test::AirLight air;
-  auto pm = photonMapper(
-      {{"volumePhotons", 1000}, {"globalPhotons", 0}, {"causticPhotons", 0}, {"maxDepth", 2}},
-      {{"volumeDirect", "sampled"}});
+  auto pm = photonMapper([&](PhotonMapperSettings& s) {
+    s.volumePhotons = 1000;
+    s.globalPhotons = 0;
+    s.causticPhotons = 0;
+    s.maxDepth = 2;
+    s.volumeDirect = "sampled";
+  });
   auto img = test::renderStats(*air.scene, *pm, 1024, 4);
   EXPECT_EQ(pm->photons().maps[kVolumeMap].size(), 0u);
   int bad = 0;
@@ -191,7 +198,10 @@ TEST(PhotonMapper, ConvergesToVolPathAsPhotonsGrow) {
   Image ref = render(*scene, volpath, 4096, 1);
   double prev = 1e30, prevBias = 1e30;
   for (long long n : {16000, 64000, 256000}) {
-    auto pm = photonMapper({{"volumePhotons", n}, {"globalPhotons", n}});
+    auto pm = photonMapper([&](PhotonMapperSettings& s) {
+      s.volumePhotons = n;
+      s.globalPhotons = n;
+    });
     Image img = render(*scene, *pm, 64, 2);
     ImageDiff d = compareImages(img, ref, nullptr);
     std::printf("[ figures  ] %6lld photons per map: relMSE %.5f, RMSE %.5f, mean bias %+.5f\n", n,
@@ -222,15 +232,21 @@ TEST(PhotonMapper, CausticsThroughGlassAgreeWithVolPath) {
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
   Image ref = render(*scene, volpath, 4096, 1);
-  auto pm = photonMapper(
-      {{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 100000}});
+  auto pm = photonMapper([&](PhotonMapperSettings& s) {
+    s.volumePhotons = 100000;
+    s.globalPhotons = 100000;
+    s.causticPhotons = 100000;
+  });
   Image img = render(*scene, *pm, 16, 2);
   size_t deep = 0;
   for (const Photon& p : pm->photons().maps[kCausticMap].photons()) deep += p.depth >= 1;
   EXPECT_EQ(deep, pm->photons().maps[kCausticMap].size()) << "a caustic photon came directly";
   ASSERT_GE(pm->photons().maps[kCausticMap].size(), 100000u);
-  auto noCaustics =
-      photonMapper({{"volumePhotons", 100000}, {"globalPhotons", 100000}, {"causticPhotons", 0}});
+  auto noCaustics = photonMapper([&](PhotonMapperSettings& s) {
+    s.volumePhotons = 100000;
+    s.globalPhotons = 100000;
+    s.causticPhotons = 0;
+  });
   Image dark = render(*scene, *noCaustics, 16, 2);
   // The caustic on the floor below the sphere.
   const int x0 = 13, x1 = 19, y0 = 17, y1 = 22;
@@ -257,10 +273,12 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
   test::StatImage ref = test::renderStats(*scene, volpath, 16384, 1);
-  auto pm = photonMapper({{"volumePhotons", 100000},
-                          {"globalPhotons", 100000},
-                          {"causticPhotons", 0},
-                          {"glossySamples", 4}});
+  auto pm = photonMapper([&](PhotonMapperSettings& s) {
+    s.volumePhotons = 100000;
+    s.globalPhotons = 100000;
+    s.causticPhotons = 0;
+    s.glossySamples = 4;
+  });
   // Means over the image and over the pixels that see the sphere (everything there
   // arrives through the glossy lobe). The photon map's error is correlated over the
   // image (one photon set per render), so its standard error comes from the spread of
@@ -323,7 +341,10 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
 TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {
   auto scene =
       loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "16"}});
-  auto pm = photonMapper({{"volumePhotons", 20000}, {"globalPhotons", 20000}});
+  auto pm = photonMapper([&](PhotonMapperSettings& s) {
+    s.volumePhotons = 20000;
+    s.globalPhotons = 20000;
+  });
   Image a, b;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);

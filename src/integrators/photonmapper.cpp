@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/log.h"
 #include "integrators/direct_light.h"
@@ -12,60 +13,38 @@
 
 namespace haze {
 
-PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props) {
-  auto count = [&](const char* name) {
-    return uint64_t(props.getIntInRange(name, 250000, 0, 1 << 30));
-  };
-  wanted_[kGlobalMap] = count("globalPhotons");
-  wanted_[kCausticMap] = count("causticPhotons");
-  wanted_[kVolumeMap] = count("volumePhotons");
-  directSamples_ = props.getIntInRange("directSamples", 16, 0, 1 << 16);
-  glossySamples_ = props.getIntInRange("glossySamples", 32, 0, 1 << 16);
-  maxDepth_ = props.getIntInRange("maxDepth", -1, -1, 1 << 20);
-  rrDepth_ = props.getIntInRange("rrDepth", 5, 1, 1 << 20);
-  globalRadiusFrac_ = props.getFloatInRange("globalLookupRadius", 0.05f, 0, 1e6f, true);
-  causticRadiusFrac_ = props.getFloatInRange("causticLookupRadius", 0.0125f, 0, 1e6f, true);
-  lookupSize_ = props.getIntInRange("lookupSize", 120, 2, 1 << 16);
-  hideEmitters_ = props.getBool("hideEmitters", false);
-  volumeEstimate_ = props.getEnum("volumeEstimate", "march", {"march", "beam"});
-  beam_ = volumeEstimate_ == "beam";
-  stepParam_ = props.getFloatInRange("stepSize", 0, 0, 1e30f);
-  volumeLookupSize_ = props.getIntInRange("volumeLookupSize", 120, 2, 1 << 16);
-  volumeRadiusFrac_ = props.getFloatInRange("volumeLookupRadius", 0, 0, 1e6f);
-  sampledDirect_ = props.getEnum("volumeDirect", "photons", {"photons", "sampled"}) == "sampled";
-  fixedRadii_ = props.getEnum("beamRadii", "adaptive", {"adaptive", "fixed"}) == "fixed";
-  if (fixedRadii_ && volumeRadiusFrac_ <= 0)
-    props.fail("beamRadii", "is \"fixed\": volumeLookupRadius must then be > 0");
-  radiusScale_ = props.getFloatInRange("radiusScale", 1.0f, 0, 1e6f, true);
-  biweight_ = props.getEnum("volumeKernel", "constant", {"constant", "biweight"}) == "biweight";
-  alpha_ = props.getFloatInRange("alpha", 0.5f, 0, 1, true);
-  beamQueryName_ = props.getEnum("beamQuery", "bvh", {"bvh", "embree"});
+PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props)
+    : PhotonMapperIntegrator(PhotonMapperSettings::parse(props)) {
   props.checkAllUsed();
 }
 
+PhotonMapperIntegrator::PhotonMapperIntegrator(const PhotonMapperSettings& s) : settings_(s) {
+  if (std::string why = s.inconsistency(); !why.empty())
+    throw std::invalid_argument("photonmapper: beamRadii " + why);
+  wanted_[kGlobalMap] = s.globalPhotons;
+  wanted_[kCausticMap] = s.causticPhotons;
+  wanted_[kVolumeMap] = s.volumePhotons;
+  directSamples_ = s.directSamples;
+  glossySamples_ = s.glossySamples;
+  maxDepth_ = s.maxDepth;
+  rrDepth_ = s.rrDepth;
+  globalRadiusFrac_ = s.globalLookupRadius;
+  causticRadiusFrac_ = s.causticLookupRadius;
+  lookupSize_ = s.lookupSize;
+  hideEmitters_ = s.hideEmitters;
+  beam_ = s.volumeEstimate == "beam";
+  stepParam_ = s.stepSize;
+  volumeLookupSize_ = s.volumeLookupSize;
+  volumeRadiusFrac_ = s.volumeLookupRadius;
+  sampledDirect_ = s.volumeDirect == "sampled";
+  fixedRadii_ = s.beamRadii == "fixed";
+  radiusScale_ = s.radiusScale;
+  biweight_ = s.volumeKernel == "biweight";
+  alpha_ = s.alpha;
+}
+
 std::vector<std::pair<std::string, std::string>> PhotonMapperIntegrator::parameters() const {
-  auto i = [](auto v) { return fmt::format("{}", v); };
-  return {{"globalPhotons", i(wanted_[kGlobalMap])},
-          {"causticPhotons", i(wanted_[kCausticMap])},
-          {"volumePhotons", i(wanted_[kVolumeMap])},
-          {"directSamples", i(directSamples_)},
-          {"glossySamples", i(glossySamples_)},
-          {"maxDepth", i(maxDepth_)},
-          {"rrDepth", i(rrDepth_)},
-          {"globalLookupRadius", i(globalRadiusFrac_)},
-          {"causticLookupRadius", i(causticRadiusFrac_)},
-          {"lookupSize", i(lookupSize_)},
-          {"hideEmitters", hideEmitters_ ? "true" : "false"},
-          {"volumeEstimate", volumeEstimate_},
-          {"stepSize", stepParam_ > 0 ? i(stepParam_) : "0 (automatic)"},
-          {"volumeLookupSize", i(volumeLookupSize_)},
-          {"volumeLookupRadius", volumeRadiusFrac_ > 0 ? i(volumeRadiusFrac_) : "0 (unbounded)"},
-          {"volumeDirect", sampledDirect_ ? "sampled" : "photons"},
-          {"beamRadii", fixedRadii_ ? "fixed" : "adaptive"},
-          {"radiusScale", i(radiusScale_)},
-          {"volumeKernel", biweight_ ? "biweight" : "constant"},
-          {"alpha", i(alpha_)},
-          {"beamQuery", beamQueryName_}};
+  return settings_.echo();
 }
 
 std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics() const {
@@ -210,7 +189,7 @@ void PhotonMapperIntegrator::prepareBeams() {
     radii_ = adaptiveRadii(vm, volumeLookupSize_, maxR, radiusScale_ * shrink_);
   std::vector<Vec3> centers(vm.size());
   for (size_t i = 0; i < vm.size(); ++i) centers[i] = vm[i].p;
-  beams_ = beamQueryName_ == "bvh" ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
+  beams_ = settings_.beamQuery == "bvh" ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
   beams_->build(centers, radii_);
   beamBuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

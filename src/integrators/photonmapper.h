@@ -8,12 +8,15 @@
 #include "integrators/integrator.h"
 #include "photons/beam_query.h"
 #include "photons/photon_tracer.h"
+#include "scene/photon_mapper_settings.h"
 
 namespace haze {
 
 class PhotonMapperIntegrator final : public Integrator {
  public:
   explicit PhotonMapperIntegrator(const Properties& props);
+  // Settings filled directly (tests); throws std::invalid_argument on an inconsistent set.
+  explicit PhotonMapperIntegrator(const PhotonMapperSettings& settings);
   // A pass renders every sample of the image with one photon set.
   int samplesPerPass(const Scene& scene, int spp) const override;
   void beginPass(const Scene& scene, int pass, uint64_t seed) override;
@@ -50,12 +53,12 @@ class PhotonMapperIntegrator final : public Integrator {
                       const Medium* medium, Rng& rng) const;
 
   // Parameters.
+  PhotonMapperSettings settings_;
   std::array<uint64_t, kMapKinds> wanted_;
   int directSamples_, glossySamples_, maxDepth_, rrDepth_, lookupSize_, volumeLookupSize_;
   float globalRadiusFrac_, causticRadiusFrac_, volumeRadiusFrac_, stepParam_;
   float radiusScale_, alpha_;
   bool hideEmitters_, sampledDirect_, beam_, fixedRadii_, biweight_;
-  std::string volumeEstimate_, beamQueryName_;
   // Per pass.
   PhotonTracingResult photons_;
   float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0, shrink_ = 1;

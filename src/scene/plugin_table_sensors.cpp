@@ -1,4 +1,5 @@
 // The plugin table's sensors, films, reconstruction filters, samplers and integrators.
+#include "scene/photon_mapper_settings.h"
 #include "scene/plugin_table_detail.h"
 
 namespace haze::plugin_table {
@@ -154,36 +155,17 @@ void addSensorsAndIntegrators(TableBuilder& b) {
   // --- integrator ---
   b.add("integrator", "volpath", pathParams());
   b.add("integrator", "volpath_simple", pathParams(), S::Supported, "the same as volpath");
-  b.add(
-      "integrator", "photonmapper",
-      {used("globalPhotons", "integer", "250000", "photons in the surface map"),
-       used("causticPhotons", "integer", "250000", "photons in the caustic map"),
-       used("volumePhotons", "integer", "250000", "photons in the volume map"),
-       used("directSamples", "integer", "16", "light samples at a diffuse surface"),
-       used("glossySamples", "integer", "32", "BSDF samples at a glossy surface"),
-       used("maxDepth", "integer", "-1", "longest path (-1: no limit)"),
-       used("rrDepth", "integer", "5", "Russian roulette from this depth on"),
-       used("globalLookupRadius", "float", "0.05", "surface lookup radius, of the scene's size"),
-       used("causticLookupRadius", "float", "0.0125", "caustic lookup radius, of the scene's size"),
-       used("lookupSize", "integer", "120", "photons per surface lookup"),
-       ignored("globalLookupSize", "integer", "haze's surface lookups use lookupSize"),
-       ignored("causticLookupSize", "integer", "haze's surface lookups use lookupSize"),
-       used("volumeLookupSize", "integer", "120", "photons per volume lookup"),
-       used("hideEmitters", "boolean", "false", "emitters seen directly are black"),
-       ignored("granularity", "integer", "haze sizes its photon batches itself"),
-       ignored("maxSpecularDepth", "integer",
-               "specular chains end by maxDepth and Russian roulette"),
-       ignored("gatherLocally", "boolean", "haze gathers every photon map locally"),
-       ignored("autoCancelGathering", "boolean", "haze's photon tracing has a path cap instead"),
-       used("volumeEstimate", "string", "march", "haze: march (Jensen 98) or beam (Jarosz 08)"),
-       used("stepSize", "float", "0 (automatic)", "haze: the march's step"),
-       used("volumeLookupRadius", "float", "0 (unbounded)", "haze: volume lookup radius"),
-       used("volumeDirect", "string", "photons", "haze: photons or sampled single scattering"),
-       used("beamRadii", "string", "adaptive", "haze: adaptive or fixed photon radii"),
-       used("radiusScale", "float", "1", "haze: factor on the beam radii"),
-       used("volumeKernel", "string", "constant", "haze: constant or biweight"),
-       used("alpha", "float", "0.5", "haze: progressive radius reduction, in (0, 1]"),
-       used("beamQuery", "string", "bvh", "haze: bvh or embree")});
+  // The photon mapper's own settings come from its table (scene/photon_mapper_settings.h).
+  b.add("integrator", "photonmapper",
+        join(settingsParamInfos(PhotonMapperSettings::table()),
+             {ignored("globalLookupSize", "integer", "haze's surface lookups use lookupSize"),
+              ignored("causticLookupSize", "integer", "haze's surface lookups use lookupSize"),
+              ignored("granularity", "integer", "haze sizes its photon batches itself"),
+              ignored("maxSpecularDepth", "integer",
+                      "specular chains end by maxDepth and Russian roulette"),
+              ignored("gatherLocally", "boolean", "haze gathers every photon map locally"),
+              ignored("autoCancelGathering", "boolean",
+                      "haze's photon tracing has a path cap instead")}));
   const char* asVolpath = "rendered with volpath, which converges to the same image";
   const char* sampling = "a sampling choice of that integrator; volpath's image is the same";
   auto samplingParams = [&](std::initializer_list<const char*> names) {

@@ -1,0 +1,93 @@
+#include "scene/photon_mapper_settings.h"
+
+namespace haze {
+
+const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table() {
+  using S = PhotonMapperSettings;
+  constexpr double kCount = 1 << 30, kSamples = 1 << 16, kDepth = 1 << 20;
+  static const std::vector<SettingRow<S>> rows = {
+      numberRow("globalPhotons", &S::globalPhotons,
+                "photons wanted in the global map (surfaces, indirect, not caustic); 0: no map", 0,
+                kCount),
+      numberRow(
+          "causticPhotons", &S::causticPhotons,
+          "photons wanted in the caustic map (light, specular bounces, then a diffuse surface)", 0,
+          kCount),
+      numberRow("volumePhotons", &S::volumePhotons,
+                "photons wanted in the volume map (every medium collision); none without media", 0,
+                kCount),
+      numberRow("directSamples", &S::directSamples,
+                "light samples for direct light at each surface with a non-delta lobe", 0,
+                kSamples),
+      numberRow("glossySamples", &S::glossySamples,
+                "directions integrating the first glossy surface a camera path meets", 0, kSamples),
+      numberRow("maxDepth", &S::maxDepth,
+                "longest path, Mitsuba's counting (-1: no limit; 2: single scattering): a photon "
+                "is stored only if its path plus the gather vertex and the camera fit",
+                -1, kDepth),
+      numberRow("rrDepth", &S::rrDepth,
+                "events after which photon paths and camera chains play Russian roulette (only "
+                "below full power)",
+                1, kDepth),
+      numberRow("globalLookupRadius", &S::globalLookupRadius,
+                "largest global-map lookup radius, a fraction of the bounding-sphere radius", 0,
+                1e6, true),
+      numberRow("causticLookupRadius", &S::causticLookupRadius,
+                "largest caustic-map lookup radius, the same units", 0, 1e6, true),
+      numberRow("lookupSize", &S::lookupSize,
+                "k of the k-nearest surface lookups (global and caustic)", 2, kSamples),
+      flagRow("hideEmitters", &S::hideEmitters,
+              "emitters seen directly by the camera render black"),
+      choiceRow("volumeEstimate", &S::volumeEstimate,
+                "haze: the volume radiance estimate: march, ray-marched k-nearest point queries "
+                "(Jensen & Christensen 1998); beam, the beam radiance estimate, one query per "
+                "camera segment (Jarosz, Zwicker & Jensen 2008)",
+                {"march", "beam"}),
+      numberRow("stepSize", &S::stepSize,
+                "haze: the march's step in scene units (automatic: below)", 0, 1e30, false,
+                "automatic"),
+      numberRow("volumeLookupSize", &S::volumeLookupSize,
+                "k of the k-nearest volume lookups (march; the adaptive beam radii)", 2, kSamples),
+      numberRow("volumeLookupRadius", &S::volumeLookupRadius,
+                "haze: largest volume lookup radius, a fraction of the bounding-sphere radius", 0,
+                1e6, false, "unbounded"),
+      choiceRow("volumeDirect", &S::volumeDirect,
+                "haze: photons, all in-scattered light from the volume map; sampled, single "
+                "scattering by one light sample per march step and photons for the rest "
+                "(unscattered photons are then not stored)",
+                {"photons", "sampled"}),
+      choiceRow("beamRadii", &S::beamRadii,
+                "haze: the beam estimate's photon radii: adaptive, each photon's distance to its "
+                "volumeLookupSize-th nearest (clamped by volumeLookupRadius if > 0); fixed, "
+                "volumeLookupRadius (which must then be > 0)",
+                {"adaptive", "fixed"}),
+      numberRow("radiusScale", &S::radiusScale, "haze: factor on every beam radius", 0, 1e6, true),
+      choiceRow("volumeKernel", &S::volumeKernel,
+                "haze: the beam estimate's kernel over the disc: 1/(pi r^2), or 3/(pi r^2) (1 - "
+                "d^2/r^2)^2",
+                {"constant", "biweight"}),
+      numberRow("alpha", &S::alpha,
+                "haze: progressive radius reduction: pass i (from 1) scales the radii by i^((alpha "
+                "- 1)/d), d 2 for the beam estimate, 3 for the march; 1: none",
+                0, 1, true),
+      choiceRow("beamQuery", &S::beamQuery,
+                "haze: the beam query's structure: haze's 4-wide BVH over the photon spheres, or "
+                "Embree's ray-facing discs",
+                {"bvh", "embree"}),
+  };
+  return rows;
+}
+
+std::string PhotonMapperSettings::inconsistency() const {
+  if (beamRadii == "fixed" && !(volumeLookupRadius > 0))
+    return "is \"fixed\": volumeLookupRadius must then be > 0";
+  return {};
+}
+
+PhotonMapperSettings PhotonMapperSettings::parse(const Properties& props) {
+  PhotonMapperSettings s = parseSettings(table(), props);
+  if (std::string why = s.inconsistency(); !why.empty()) props.fail("beamRadii", why);
+  return s;
+}
+
+}  // namespace haze

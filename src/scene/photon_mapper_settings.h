@@ -1,0 +1,42 @@
+// The settings of <integrator type="photonmapper">, as one table (scene/settings_table.h):
+// the photon mapper parses them from the scene's integrator element, `haze info` echoes
+// them, and the plugin table (docs/scene-format.md) lists them, all from these rows.
+// Tests fill the struct directly.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/settings_table.h"
+
+namespace haze {
+
+struct PhotonMapperSettings {
+  uint64_t globalPhotons = 250000, causticPhotons = 250000, volumePhotons = 250000;
+  int directSamples = 16, glossySamples = 32, maxDepth = -1, rrDepth = 5;
+  float globalLookupRadius = 0.05f, causticLookupRadius = 0.0125f;
+  int lookupSize = 120;
+  bool hideEmitters = false;
+  std::string volumeEstimate = "march";
+  float stepSize = 0;
+  int volumeLookupSize = 120;
+  float volumeLookupRadius = 0;
+  std::string volumeDirect = "photons", beamRadii = "adaptive";
+  float radiusScale = 1;
+  std::string volumeKernel = "constant";
+  float alpha = 0.5f;
+  std::string beamQuery = "bvh";
+
+  static const std::vector<SettingRow<PhotonMapperSettings>>& table();
+  // Every row read from props, then the checks across settings (props.fail on a bad
+  // combination, naming the file and line).
+  static PhotonMapperSettings parse(const Properties& props);
+  // The checks across settings; the message names the setting, or is empty when fine.
+  std::string inconsistency() const;
+  std::vector<std::pair<std::string, std::string>> echo() const {
+    return echoSettings(table(), *this);
+  }
+};
+
+}  // namespace haze
