@@ -283,15 +283,10 @@ TEST_F(VolumeTest, ColouredGridFurnaceRendersOne) {
              float v = float((x * 7 + y * 3 + z * 5) % 9) / 8.0f;
              return (c == 0 ? 8.0f : c == 1 ? 1.0f : 3.0f) * v;
            }));
-  auto s = loadScene(scene(R"(<medium type="heterogeneous" id="m">
+  auto s = loadScene(scene(test::furnaceXml(R"(<medium type="heterogeneous" id="m">
   <volume type="gridvolume" name="density"><string name="filename" value="colour.vol"/></volume>
-  <phase type="hg"><float name="g" value="0.4"/></phase></medium>
-<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="m"/></shape>
-<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
-<sensor type="perspective"><float name="fov" value="24"/>
-  <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
-  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
-  <rfilter type="box"/></film></sensor>)"),
+  <phase type="hg"><float name="g" value="0.4"/></phase></medium>)",
+                                            8)),
                      {});
   VolPathIntegrator vp(Properties("integrator", "volpath", {}));
   test::PixelStats avg = test::renderStats(*s, vp, 256, 21).average();

@@ -1,6 +1,7 @@
 // Shared fixture of the loader tests: scenes written to a per-test temporary
 // directory, and the check that loading fails with "FILE:LINE: ...".
 #pragma once
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -100,6 +101,19 @@ class LoaderTest : public ::testing::Test {
 };
 
 // Small meshes shared by the loader and mesh tests.
+// A white furnace: the medium with id "m" (given as XML) inside a unit sphere under a
+// constant environment of radiance 1, seen whole by a res x res pinhole camera.
+inline std::string furnaceXml(const std::string& medium, int res) {
+  return medium + fmt::format(R"(
+<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="m"/></shape>
+<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
+<sensor type="perspective"><float name="fov" value="24"/>
+  <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="{0}"/><integer name="height" value="{0}"/>
+  <rfilter type="box"/></film></sensor>)",
+                              res);
+}
+
 inline const char* kQuadObj = R"(# a quad and a triangle, two objects
 o first
 v 0 0 0

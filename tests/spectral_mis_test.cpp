@@ -18,16 +18,11 @@ using test::LoaderTest;
 class SpectralMis : public LoaderTest {
  protected:
   std::unique_ptr<Scene> furnace(const Color& sigmaS, float g) {
-    return loadScene(scene(fmt::format(R"(<medium type="homogeneous" id="m">
+    return loadScene(scene(test::furnaceXml(fmt::format(R"(<medium type="homogeneous" id="m">
   <rgb name="sigmaS" value="{}, {}, {}"/><rgb name="sigmaA" value="0"/>
-  <phase type="hg"><float name="g" value="{}"/></phase></medium>
-<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="m"/></shape>
-<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
-<sensor type="perspective"><float name="fov" value="24"/>
-  <transform name="toWorld"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
-  <film type="hdrfilm"><integer name="width" value="12"/><integer name="height" value="12"/>
-  <rfilter type="box"/></film></sensor>)",
-                                       sigmaS.r, sigmaS.g, sigmaS.b, g)));
+  <phase type="hg"><float name="g" value="{}"/></phase></medium>)",
+                                                        sigmaS.r, sigmaS.g, sigmaS.b, g),
+                                            12)));
   }
   struct Figures {
     double mean[3], meanErr[3], pixelStd[3], sampleStd[3], worst[3];
