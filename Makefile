@@ -48,7 +48,7 @@ endif
 # readers of untrusted input (spectra and the plugin table too), the photon map and
 # beam query structures, the fuzz regressions. (`make test SANITIZE=address,undefined`
 # runs everything.)
-SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|BeamQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable|Serialized|Envmap
+SAN_TESTS ?= Loader|BadInput|Vdb|VolumeTest|Fuzz|PhotonMap|DiscQuery|Diff|Mesh|Ply|Obj|Shipped|Spectrum|PluginTable|Serialized|Envmap
 # ...but not the convergence tests those names also match (the photon mapper's against
 # volpath, a BSDF's statistics): no untrusted input, and minutes under ASan.
 SAN_EXCLUDE ?= PhotonMapper\.|PhotonMapped|RoughDiffuse

@@ -1,4 +1,4 @@
-// Micro-benchmarks of the beam query (photons/beam_query.h), per structure (Embree's
+// Micro-benchmarks of the beam query (photons/disc_query.h), per structure (Embree's
 // discs, haze's BVH): N photons uniform in the unit cube with the adaptive radius of
 // k = 120 neighbours, r = cbrt(3k / (4 pi N)); queries (single thread) along whole rays
 // crossing the cube, from a point of its surface or from outside, with the mean number of
@@ -13,16 +13,16 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "photons/beam_query.h"
+#include "photons/disc_query.h"
 
 namespace haze {
 namespace {
 
 struct Structure {
   const char* name;
-  std::unique_ptr<BeamQuery> (*make)();
+  std::unique_ptr<DiscQuery> (*make)();
 };
-const Structure kStructures[] = {{"embree", makeEmbreeBeamQuery}, {"bvh", makeBvhBeamQuery}};
+const Structure kStructures[] = {{"embree", makeEmbreeDiscQuery}, {"bvh", makeBvhDiscQuery}};
 constexpr float kNeighbours = 120;
 
 struct PhotonSet {
@@ -46,12 +46,12 @@ const PhotonSet& uniformPhotons(size_t n) {
 }
 
 // Built once per (structure, N).
-const BeamQuery& structure(const Structure& st, size_t n) {
-  static std::map<std::pair<std::string, size_t>, std::unique_ptr<BeamQuery>> cache;
+const DiscQuery& structure(const Structure& st, size_t n) {
+  static std::map<std::pair<std::string, size_t>, std::unique_ptr<DiscQuery>> cache;
   auto key = std::make_pair(std::string(st.name), n);
   auto it = cache.find(key);
   if (it != cache.end()) return *it->second;
-  std::unique_ptr<BeamQuery> q = st.make();
+  std::unique_ptr<DiscQuery> q = st.make();
   const PhotonSet& s = uniformPhotons(n);
   q->build(s.centers, s.radii);
   return *cache.emplace(key, std::move(q)).first->second;
@@ -84,11 +84,11 @@ const std::vector<Ray>& crossingRays() {
 }
 
 // Whole rays, [0, kInfinity), one thread.
-void BM_BeamQuery(benchmark::State& state, const Structure& st) {
+void BM_DiscQuery(benchmark::State& state, const Structure& st) {
   const size_t n = size_t(state.range(0));
-  const BeamQuery& q = structure(st, n);
+  const DiscQuery& q = structure(st, n);
   const std::vector<Ray>& rays = crossingRays();
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   size_t next = 0;
   double hits = 0;
   for (auto _ : state) {
@@ -107,7 +107,7 @@ void BM_BeamQuery(benchmark::State& state, const Structure& st) {
 // build() of N photons (all threads); freeing the previous structure is not timed.
 void BM_BeamBuild(benchmark::State& state, const Structure& st) {
   const PhotonSet& s = uniformPhotons(size_t(state.range(0)));
-  std::unique_ptr<BeamQuery> q;
+  std::unique_ptr<DiscQuery> q;
   for (auto _ : state) {
     state.PauseTiming();
     q.reset();
@@ -121,7 +121,7 @@ void BM_BeamBuild(benchmark::State& state, const Structure& st) {
 
 const bool kRegistered = [] {
   for (const Structure& st : kStructures) {
-    benchmark::RegisterBenchmark((std::string("BM_BeamQuery/") + st.name).c_str(), BM_BeamQuery, st)
+    benchmark::RegisterBenchmark((std::string("BM_DiscQuery/") + st.name).c_str(), BM_DiscQuery, st)
         ->Arg(100000)
         ->Arg(1000000)
         ->Arg(10000000)

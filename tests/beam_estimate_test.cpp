@@ -19,7 +19,7 @@ namespace {
 struct Beams {
   PhotonMap map;
   std::vector<float> radii;
-  std::unique_ptr<BeamQuery> query;
+  std::unique_ptr<DiscQuery> query;
 };
 
 Beams makeBeams(std::vector<Photon> photons, std::vector<float> radii, bool bvh) {
@@ -29,7 +29,7 @@ Beams makeBeams(std::vector<Photon> photons, std::vector<float> radii, bool bvh)
   b.radii = std::move(radii);
   std::vector<Vec3> centers;
   for (const Photon& p : b.map.photons()) centers.push_back(p.p);
-  b.query = bvh ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
+  b.query = bvh ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
   return b;
 }
 
@@ -44,7 +44,7 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
   b.radii = {r};
   b.query->build({Vec3(0.0f)}, b.radii);
   HomogeneousMedium clear(Color(0.0f), Color(0.0f));
-  std::vector<BeamHit> scratch;
+  std::vector<DiscHit> scratch;
   Rng rng(1);
   const int n = 400;
   const double h = 2.0 * r / n;
@@ -85,7 +85,7 @@ TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
   const double expected = len / (4.0 * M_PI);
   const int rays = 200;
   double beamSum = 0, beamSum2 = 0, marchSum = 0, marchSum2 = 0;
-  std::vector<BeamHit> scratch;
+  std::vector<DiscHit> scratch;
   KnnResult knn;
   for (int i = 0; i < rays; ++i) {
     Vec3 o(0.25f + 0.5f * rng.next1D(), 0.25f + 0.5f * rng.next1D(), 0.25f);

@@ -189,7 +189,7 @@ void PhotonMapperIntegrator::prepareBeams() {
     radii_ = adaptiveRadii(vm, volumeLookupSize_, maxR, radiusScale_ * shrink_);
   std::vector<Vec3> centers(vm.size());
   for (size_t i = 0; i < vm.size(); ++i) centers[i] = vm[i].p;
-  beams_ = settings_.beamQuery == "bvh" ? makeBvhBeamQuery() : makeEmbreeBeamQuery();
+  beams_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
   beams_->build(centers, radii_);
   beamBuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -197,7 +197,7 @@ void PhotonMapperIntegrator::prepareBeams() {
 Color PhotonMapperIntegrator::beamEstimate(const Ray& ray, float tMax, const Medium& medium,
                                            Rng& rng) const {
   if (!beams_) return Color(0.0f);
-  thread_local std::vector<BeamHit> scratch;
+  thread_local std::vector<DiscHit> scratch;
   return beamRadianceEstimate(photons_.maps[kVolumeMap], radii_, *beams_, ray, tMax, medium,
                               biweight_ ? BeamKernel::Biweight : BeamKernel::Constant, scratch,
                               rng);

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "integrators/integrator.h"
-#include "photons/beam_query.h"
+#include "photons/disc_query.h"
 #include "photons/photon_tracer.h"
 #include "scene/photon_mapper_settings.h"
 
@@ -63,7 +63,7 @@ class PhotonMapperIntegrator final : public Integrator {
   PhotonTracingResult photons_;
   float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0, shrink_ = 1;
   std::vector<float> radii_;
-  std::unique_ptr<BeamQuery> beams_;
+  std::unique_ptr<DiscQuery> beams_;
   double beamBuildSeconds_ = 0;
   // Totals over passes.
   uint64_t emitted_ = 0, pathsCut_ = 0;

@@ -63,8 +63,8 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
 }
 
 Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
-                           const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<BeamHit>& scratch, Rng& rng) {
+                           const DiscQuery& query, const Ray& ray, float tMax, const Medium& medium,
+                           BeamKernel kernel, std::vector<DiscHit>& scratch, Rng& rng) {
   scratch.clear();
   query.query(ray, 0.0f, tMax, scratch);
   if (scratch.empty()) return Color(0.0f);
@@ -79,9 +79,9 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
   TransmittanceWalk tr(medium, ray, rng);
   if (!tr.anyOrder())
     std::sort(scratch.begin(), scratch.end(),
-              [](const BeamHit& a, const BeamHit& b) { return a.t < b.t; });
+              [](const DiscHit& a, const DiscHit& b) { return a.t < b.t; });
   Color sum(0.0f);
-  for (const BeamHit& h : scratch) {
+  for (const DiscHit& h : scratch) {
     Color t = tr.to(h.t);
     if (t.isBlack() && !tr.anyOrder()) break;  // and so is every later photon
     const Photon& ph = map[h.index];

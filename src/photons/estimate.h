@@ -2,7 +2,7 @@
 // hand-placed photons.
 #pragma once
 #include "geometry/accel.h"
-#include "photons/beam_query.h"
+#include "photons/disc_query.h"
 #include "photons/photon_map.h"
 #include "scene/bsdf.h"
 #include "scene/medium.h"
@@ -44,7 +44,7 @@ enum class BeamKernel { Constant, Biweight };
 // homogeneous medium, else the medium's (unbiased, stochastic) estimate per photon,
 // drawing on rng.
 Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
-                           const BeamQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<BeamHit>& scratch, Rng& rng);
+                           const DiscQuery& query, const Ray& ray, float tMax, const Medium& medium,
+                           BeamKernel kernel, std::vector<DiscHit>& scratch, Rng& rng);
 
 }  // namespace haze

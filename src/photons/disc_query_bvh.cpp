@@ -41,8 +41,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "photons/beam_query.h"
 #include "photons/big_array.h"
+#include "photons/disc_query.h"
 #include "photons/float4.h"
 
 namespace haze {
@@ -314,9 +314,9 @@ uint32_t countNodes(uint32_t p, std::map<uint32_t, uint32_t>& memo) {
 }
 
 // ---- The query structure ----------------------------------------------------------
-static_assert(sizeof(BeamHit) == 12 && offsetof(BeamHit, t) == 4 && offsetof(BeamHit, d2) == 8);
+static_assert(sizeof(DiscHit) == 12 && offsetof(DiscHit, t) == 4 && offsetof(DiscHit, d2) == 8);
 
-class BvhBeamQuery final : public BeamQuery {
+class BvhDiscQuery final : public DiscQuery {
  public:
   void build(const std::vector<Vec3>& centers, const std::vector<float>& radii) override {
     if (centers.size() != radii.size())
@@ -389,7 +389,7 @@ class BvhBeamQuery final : public BeamQuery {
     });
   }
 
-  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override;
+  void query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const override;
 
   size_t bytes() const override {
     return nodes_.size() * sizeof(Node4) + packets_.size() * sizeof(Packet) +
@@ -408,10 +408,10 @@ class BvhBeamQuery final : public BeamQuery {
 // order; flush() maps those to the photons' indices and appends them to `out`.
 struct HitBuffer {
   static constexpr int kSize = 512;
-  HitBuffer(std::vector<BeamHit>& o, const uint32_t* ix) : out(o), indices(ix) {}
-  BeamHit hits[kSize + 1];  // one spare: the 16-byte store of the last hit spills over
+  HitBuffer(std::vector<DiscHit>& o, const uint32_t* ix) : out(o), indices(ix) {}
+  DiscHit hits[kSize + 1];  // one spare: the 16-byte store of the last hit spills over
   int n = 0;
-  std::vector<BeamHit>& out;
+  std::vector<DiscHit>& out;
   const uint32_t* indices;
 
   void flush() {
@@ -459,7 +459,7 @@ constexpr int kStackSize = 1024;
 constexpr int kStackGuard = kStackSize - (3 * kMaxDepth + 4 * int(kLookahead) + 16);
 static_assert(kStackGuard > 256);
 
-void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const {
+void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const {
   out.clear();
   if (packets_.size() == 0 || !(tMin < tMax)) return;
   // The segment, widened by a few ulps for the box tests only.
@@ -540,6 +540,6 @@ void BvhBeamQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Bea
 
 }  // namespace
 
-std::unique_ptr<BeamQuery> makeBvhBeamQuery() { return std::make_unique<BvhBeamQuery>(); }
+std::unique_ptr<DiscQuery> makeBvhDiscQuery() { return std::make_unique<BvhDiscQuery>(); }
 
 }  // namespace haze

@@ -1,6 +1,7 @@
 // The beam radiance estimate's query (Jarosz, Zwicker & Jensen 2008): every photon
 // sphere a ray segment passes through, with the photon's distance from the ray and its
-// projection on the ray.
+// projection on the ray. (Named for the photon discs the estimate gathers: in haze a
+// "beam" is a photon beam, a photon's flight segment; Jarosz et al. 2011.)
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -11,7 +12,7 @@
 
 namespace haze {
 
-struct BeamHit {
+struct DiscHit {
   uint32_t index;  // the photon's index in the arrays the structure was built from
   float t;         // the photon's projection on the ray: dot(c - o, d)
   float d2;        // its squared distance from the ray's line: |c - o - t d|^2
@@ -20,19 +21,19 @@ struct BeamHit {
 // A set of spheres (photon position, radius) queried by ray segments. query() returns
 // every sphere with d2 < r^2 whose projection t lies in [tMin, tMax), in no particular
 // order, in `out` (cleared first); ray.d must be unit length.
-class BeamQuery {
+class DiscQuery {
  public:
-  virtual ~BeamQuery() = default;
+  virtual ~DiscQuery() = default;
   virtual void build(const std::vector<Vec3>& centers, const std::vector<float>& radii) = 0;
-  virtual void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const = 0;
+  virtual void query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const = 0;
   virtual size_t bytes() const = 0;  // memory of the structure beside the photons
   virtual std::string name() const = 0;
 };
 
 // Embree 3 ray-facing discs (RTC_GEOMETRY_TYPE_DISC_POINT, per-point radius) with an
 // intersection filter that records every hit and rejects it, so the traversal goes on.
-std::unique_ptr<BeamQuery> makeEmbreeBeamQuery();
+std::unique_ptr<DiscQuery> makeEmbreeDiscQuery();
 // haze's own bounding-volume hierarchy over the spheres.
-std::unique_ptr<BeamQuery> makeBvhBeamQuery();
+std::unique_ptr<DiscQuery> makeBvhDiscQuery();
 
 }  // namespace haze

@@ -5,7 +5,7 @@
 // reports every disc along the segment.
 //
 // Embree 3.13 misses the disc of a sphere that contains the ray's origin (seen in
-// tests/beam_query_test.cpp: a ray starting inside a photon's sphere never reports it,
+// tests/disc_query_test.cpp: a ray starting inside a photon's sphere never reports it,
 // which biased the estimate low by the photons near each segment's start). So the
 // Embree ray starts a largest radius before the segment; discs whose sphere holds that
 // origin project before the segment and are not wanted anyway.
@@ -15,7 +15,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "photons/beam_query.h"
+#include "photons/disc_query.h"
 
 namespace haze {
 namespace {
@@ -25,7 +25,7 @@ struct QueryContext {
   const float* spheres;     // x, y, z, r per photon
   Vec3 o, d;
   float tMin, tMax;
-  std::vector<BeamHit>* out;
+  std::vector<DiscHit>* out;
 };
 
 void recordHit(const RTCFilterFunctionNArguments* args) {
@@ -42,9 +42,9 @@ void recordHit(const RTCFilterFunctionNArguments* args) {
   }
 }
 
-class EmbreeBeamQuery final : public BeamQuery {
+class EmbreeDiscQuery final : public DiscQuery {
  public:
-  ~EmbreeBeamQuery() override { release(); }
+  ~EmbreeDiscQuery() override { release(); }
 
   void build(const std::vector<Vec3>& centers, const std::vector<float>& radii) override {
     release();
@@ -72,7 +72,7 @@ class EmbreeBeamQuery final : public BeamQuery {
     rtcCommitScene(scene_);
   }
 
-  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
+  void query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const override {
     out.clear();
     if (!scene_) return;
     QueryContext c;
@@ -124,6 +124,6 @@ class EmbreeBeamQuery final : public BeamQuery {
 
 }  // namespace
 
-std::unique_ptr<BeamQuery> makeEmbreeBeamQuery() { return std::make_unique<EmbreeBeamQuery>(); }
+std::unique_ptr<DiscQuery> makeEmbreeDiscQuery() { return std::make_unique<EmbreeDiscQuery>(); }
 
 }  // namespace haze

@@ -1,4 +1,4 @@
-// Tests of the beam query (photons/beam_query.h), for every structure (Embree's discs and
+// Tests of the beam query (photons/disc_query.h), for every structure (Embree's discs and
 // haze's BVH) against brute force in double precision: uniform photons with fixed and
 // variable radii, Gaussian clusters, degenerate sets (coincident and coplanar photons, a
 // lattice); rays from inside and outside the cloud with segments of several lengths,
@@ -9,7 +9,7 @@
 // 1e-4 (relative). Also: the empty set, a single sphere hit and missed (the segment is
 // on the projection t, half open), rays along an axis through the centres, rebuilding,
 // and (BVH) the same result for any thread count.
-#include "photons/beam_query.h"
+#include "photons/disc_query.h"
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
@@ -28,12 +28,12 @@ namespace {
 
 struct Structure {
   std::string name;
-  std::unique_ptr<BeamQuery> (*make)();
+  std::unique_ptr<DiscQuery> (*make)();
 };
 
-class BeamQueryTest : public testing::TestWithParam<Structure> {
+class DiscQueryTest : public testing::TestWithParam<Structure> {
  protected:
-  std::unique_ptr<BeamQuery> make() const { return GetParam().make(); }
+  std::unique_ptr<DiscQuery> make() const { return GetParam().make(); }
 };
 
 struct Photons {
@@ -156,15 +156,15 @@ struct Tally {
 };
 
 // Compares one query's result with brute force in double precision.
-void checkQuery(const BeamQuery& q, const Photons& p, const Ray& ray, Segment s,
-                std::vector<BeamHit>& out, Tally& tally, const std::string& what) {
+void checkQuery(const DiscQuery& q, const Photons& p, const Ray& ray, Segment s,
+                std::vector<DiscHit>& out, Tally& tally, const std::string& what) {
   out.clear();
   q.query(ray, s.tMin, s.tMax, out);
   const size_t n = p.centers.size();
   // -1: no hit; 0: hit; position in `out` + 1 where returned.
   std::vector<int> seen(n, 0);
   for (size_t k = 0; k < out.size(); ++k) {
-    const BeamHit& h = out[k];
+    const DiscHit& h = out[k];
     ASSERT_LT(h.index, n) << what;
     ASSERT_EQ(seen[h.index], 0) << what << ": photon " << h.index << " returned twice";
     seen[h.index] = int(k) + 1;
@@ -190,17 +190,17 @@ void checkQuery(const BeamQuery& q, const Photons& p, const Ray& ray, Segment s,
       ++tally.boundaryMismatches;
     }
     if (got) {
-      const BeamHit& h = out[size_t(seen[i] - 1)];
+      const DiscHit& h = out[size_t(seen[i] - 1)];
       EXPECT_NEAR(h.t, t, 1e-4 * std::max(std::abs(t), 1.0)) << what << ": photon " << i;
       EXPECT_NEAR(h.d2, d2, 1e-4 * std::max(d2, 0.01 * r2)) << what << ": photon " << i;
     }
   }
 }
 
-void checkSet(const BeamQuery& q, const Photons& p, uint64_t raySeed, int rays,
+void checkSet(const DiscQuery& q, const Photons& p, uint64_t raySeed, int rays,
               const std::string& set) {
   std::vector<Ray> rs = makeRays(raySeed, rays);
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   Tally tally;
   for (size_t r = 0; r < rs.size(); ++r)
     for (const Segment& s : segments()) {
@@ -217,8 +217,8 @@ void checkSet(const BeamQuery& q, const Photons& p, uint64_t raySeed, int rays,
   EXPECT_LE(tally.boundaryMismatches, std::max<size_t>(5, tally.expected / 10000)) << set;
 }
 
-TEST_P(BeamQueryTest, UniformFixedRadii) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, UniformFixedRadii) {
+  std::unique_ptr<DiscQuery> q = make();
   for (float r : {0.02f, 0.06f}) {
     Photons p = uniformPhotons(r < 0.05f ? 1 : 2, 20000, r, r);
     q->build(p.centers, p.radii);
@@ -227,41 +227,41 @@ TEST_P(BeamQueryTest, UniformFixedRadii) {
   }
 }
 
-TEST_P(BeamQueryTest, UniformVariableRadii) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, UniformVariableRadii) {
+  std::unique_ptr<DiscQuery> q = make();
   Photons p = uniformPhotons(3, 20000, 0.01f, 0.1f);
   q->build(p.centers, p.radii);
   checkSet(*q, p, 102, 150, "uniform, r in [0.01, 0.1)");
 }
 
-TEST_P(BeamQueryTest, Clustered) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, Clustered) {
+  std::unique_ptr<DiscQuery> q = make();
   Photons p = clusteredPhotons();
   q->build(p.centers, p.radii);
   checkSet(*q, p, 103, 150, "clustered");
 }
 
-TEST_P(BeamQueryTest, Degenerate) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, Degenerate) {
+  std::unique_ptr<DiscQuery> q = make();
   Photons p = degeneratePhotons();
   q->build(p.centers, p.radii);
   checkSet(*q, p, 104, 150, "degenerate");
 }
 
-TEST_P(BeamQueryTest, Empty) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, Empty) {
+  std::unique_ptr<DiscQuery> q = make();
   q->build({}, {});
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   q->query({Vec3(0), Vec3(1, 0, 0)}, 0.0f, kInfinity, out);
   EXPECT_TRUE(out.empty());
   EXPECT_EQ(q->name(), GetParam().name);
 }
 
 // One sphere of radius 0.25 at (0.5, 0.5, 0.5); rays along x (exact float values).
-TEST_P(BeamQueryTest, SingleSphere) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, SingleSphere) {
+  std::unique_ptr<DiscQuery> q = make();
   q->build({Vec3(0.5f)}, {0.25f});
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   auto query = [&](Vec3 o, Vec3 d, float tMin, float tMax) {
     out.clear();
     q->query({o, d}, tMin, tMax, out);
@@ -290,8 +290,8 @@ TEST_P(BeamQueryTest, SingleSphere) {
 // A 20^3 lattice of spacing 0.05, radius 0.03; rays along the axes through lattice
 // lines hit exactly the 20 centres on the line (d2 = 0), the neighbouring lines being
 // 0.05 away. The segment ends lie between centres.
-TEST_P(BeamQueryTest, AlongAxisThroughCentres) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, AlongAxisThroughCentres) {
+  std::unique_ptr<DiscQuery> q = make();
   Photons p;
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j)
@@ -300,7 +300,7 @@ TEST_P(BeamQueryTest, AlongAxisThroughCentres) {
         p.radii.push_back(0.03f);
       }
   q->build(p.centers, p.radii);
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   for (int axis = 0; axis < 3; ++axis)
     for (float sign : {1.0f, -1.0f})
       for (int line = 0; line < 20; line += 3) {
@@ -313,7 +313,7 @@ TEST_P(BeamQueryTest, AlongAxisThroughCentres) {
         q->query(ray, 0.0f, kInfinity, out);
         ASSERT_EQ(out.size(), 20u) << "axis " << axis << ", sign " << sign << ", line " << line;
         std::vector<int> steps;
-        for (const BeamHit& h : out) {
+        for (const DiscHit& h : out) {
           EXPECT_LT(h.d2, 1e-10f);
           Vec3 c = p.centers[h.index];
           EXPECT_NEAR(h.t, dot(c - ray.o, ray.d), 1e-5f);
@@ -329,11 +329,11 @@ TEST_P(BeamQueryTest, AlongAxisThroughCentres) {
 }
 
 // A second build() replaces the first set.
-TEST_P(BeamQueryTest, Rebuild) {
-  std::unique_ptr<BeamQuery> q = make();
+TEST_P(DiscQueryTest, Rebuild) {
+  std::unique_ptr<DiscQuery> q = make();
   Photons a = uniformPhotons(5, 5000, 0.05f, 0.05f);
   q->build(a.centers, a.radii);
-  std::vector<BeamHit> out;
+  std::vector<DiscHit> out;
   q->query({Vec3(0.5f, 0.5f, -1), Vec3(0, 0, 1)}, 0.0f, kInfinity, out);
   EXPECT_GT(out.size(), 0u);
   q->build({Vec3(0.5f, 0.5f, 0.5f), Vec3(2, 2, 2)}, {0.1f, 0.1f});
@@ -348,22 +348,22 @@ TEST_P(BeamQueryTest, Rebuild) {
   EXPECT_TRUE(out.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Structures, BeamQueryTest,
-                         testing::Values(Structure{"bvh", makeBvhBeamQuery},
-                                         Structure{"embree", makeEmbreeBeamQuery}),
+INSTANTIATE_TEST_SUITE_P(Structures, DiscQueryTest,
+                         testing::Values(Structure{"bvh", makeBvhDiscQuery},
+                                         Structure{"embree", makeEmbreeDiscQuery}),
                          [](const testing::TestParamInfo<Structure>& info) {
                            return info.param.name;
                          });
 
 // The BVH is the same for any thread count: the same hits in the same order.
-TEST(BvhBeamQuery, SameForAnyThreadCount) {
+TEST(BvhDiscQuery, SameForAnyThreadCount) {
   Photons p = uniformPhotons(6, 300000, 0.005f, 0.02f);
-  std::unique_ptr<BeamQuery> one = makeBvhBeamQuery(), all = makeBvhBeamQuery();
+  std::unique_ptr<DiscQuery> one = makeBvhDiscQuery(), all = makeBvhDiscQuery();
   tbb::task_arena(1).execute([&] { one->build(p.centers, p.radii); });
   all->build(p.centers, p.radii);
   EXPECT_EQ(one->bytes(), all->bytes());
   EXPECT_GT(one->bytes(), p.centers.size() * 16);
-  std::vector<BeamHit> a, b;
+  std::vector<DiscHit> a, b;
   for (const Ray& r : makeRays(7, 50)) {
     a.clear();
     b.clear();
