@@ -18,29 +18,15 @@ PhotonMapperIntegrator::PhotonMapperIntegrator(const Properties& props)
   props.checkAllUsed();
 }
 
-PhotonMapperIntegrator::PhotonMapperIntegrator(const PhotonMapperSettings& s) : settings_(s) {
+PhotonMapperIntegrator::PhotonMapperIntegrator(const PhotonMapperSettings& s)
+    : settings_(s),
+      wanted_{s.globalPhotons, s.causticPhotons, s.volumePhotons},
+      beam_(s.volumeEstimate == "beam"),
+      sampledDirect_(s.volumeDirect == "sampled"),
+      fixedRadii_(s.beamRadii == "fixed"),
+      biweight_(s.volumeKernel == "biweight") {
   if (std::string why = s.inconsistency(); !why.empty())
     throw std::invalid_argument("photonmapper: beamRadii " + why);
-  wanted_[kGlobalMap] = s.globalPhotons;
-  wanted_[kCausticMap] = s.causticPhotons;
-  wanted_[kVolumeMap] = s.volumePhotons;
-  directSamples_ = s.directSamples;
-  glossySamples_ = s.glossySamples;
-  maxDepth_ = s.maxDepth;
-  rrDepth_ = s.rrDepth;
-  globalRadiusFrac_ = s.globalLookupRadius;
-  causticRadiusFrac_ = s.causticLookupRadius;
-  lookupSize_ = s.lookupSize;
-  hideEmitters_ = s.hideEmitters;
-  beam_ = s.volumeEstimate == "beam";
-  stepParam_ = s.stepSize;
-  volumeLookupSize_ = s.volumeLookupSize;
-  volumeRadiusFrac_ = s.volumeLookupRadius;
-  sampledDirect_ = s.volumeDirect == "sampled";
-  fixedRadii_ = s.beamRadii == "fixed";
-  radiusScale_ = s.radiusScale;
-  biweight_ = s.volumeKernel == "biweight";
-  alpha_ = s.alpha;
 }
 
 std::vector<std::pair<std::string, std::string>> PhotonMapperIntegrator::parameters() const {
@@ -93,8 +79,8 @@ std::string PhotonMapperIntegrator::scaledCounts(const Scene& scene, double frac
 void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t seed) {
   PhotonTracerSettings s;
   s.wanted = wanted_;
-  s.maxDepth = maxDepth_;
-  s.rrDepth = rrDepth_;
+  s.maxDepth = settings_.maxDepth;
+  s.rrDepth = settings_.rrDepth;
   s.skipDirectVolume = sampledDirect_;
   s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
   if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
@@ -148,11 +134,11 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   // paths as its scale.
   float R = scene.bounds.boundingRadius();
   if (!(R > 0)) R = mfp < kInfinity ? 10.0f * mfp : 1.0f;
-  globalRadius_ = globalRadiusFrac_ * R;
-  causticRadius_ = causticRadiusFrac_ * R;
-  volumeRadius_ = volumeRadiusFrac_ > 0 ? volumeRadiusFrac_ * R : kInfinity;
-  if (stepParam_ > 0) {
-    step_ = stepParam_;
+  globalRadius_ = settings_.globalLookupRadius * R;
+  causticRadius_ = settings_.causticLookupRadius * R;
+  volumeRadius_ = settings_.volumeLookupRadius > 0 ? settings_.volumeLookupRadius * R : kInfinity;
+  if (settings_.stepSize > 0) {
+    step_ = settings_.stepSize;
   } else {
     // Automatic step: about one kernel radius (the median distance to the k-th nearest
     // volume photon, at 256 photons spread over the map), so consecutive queries share
@@ -160,11 +146,12 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
     // [R / 1000, R / 10] of the scene's bounding radius R.
     float step = 0.5f * mfp;
     const PhotonMap& vm = photons_.maps[kVolumeMap];
-    if (vm.size() > size_t(volumeLookupSize_)) {
+    if (vm.size() > size_t(settings_.volumeLookupSize)) {
       std::vector<float> radii;
       KnnResult res;
       for (size_t i = 0; i < 256; ++i) {
-        vm.knn(vm[i * vm.size() / 256].p, volumeLookupSize_, volumeRadius_ * volumeRadius_, res);
+        vm.knn(vm[i * vm.size() / 256].p, settings_.volumeLookupSize, volumeRadius_ * volumeRadius_,
+               res);
         radii.push_back(std::sqrt(res.radius2));
       }
       std::nth_element(radii.begin(), radii.begin() + 128, radii.end());
@@ -175,18 +162,18 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   // Progressive passes shrink the kernels: r_i = r_1 i^((alpha - 1) / d), d the
   // dimension of the blur (2 for the beam's discs, 3 for the march's spheres), so the
   // mean of the passes converges (Knaus & Zwicker 2011; Jarosz et al. 2011).
-  shrink_ = std::pow(float(pass + 1), (alpha_ - 1.0f) / (beam_ ? 2.0f : 3.0f));
+  shrink_ = std::pow(float(pass + 1), (settings_.alpha - 1.0f) / (beam_ ? 2.0f : 3.0f));
   if (beam_) prepareBeams();
 }
 
 void PhotonMapperIntegrator::prepareBeams() {
   auto t0 = std::chrono::steady_clock::now();
   const PhotonMap& vm = photons_.maps[kVolumeMap];
-  const float maxR = volumeRadiusFrac_ > 0 ? volumeRadius_ : kInfinity;
+  const float maxR = settings_.volumeLookupRadius > 0 ? volumeRadius_ : kInfinity;
   if (fixedRadii_)
-    radii_.assign(vm.size(), maxR * radiusScale_ * shrink_);
+    radii_.assign(vm.size(), maxR * settings_.radiusScale * shrink_);
   else
-    radii_ = adaptiveRadii(vm, volumeLookupSize_, maxR, radiusScale_ * shrink_);
+    radii_ = adaptiveRadii(vm, settings_.volumeLookupSize, maxR, settings_.radiusScale * shrink_);
   std::vector<Vec3> centers(vm.size());
   for (size_t i = 0; i < vm.size(); ++i) centers[i] = vm[i].p;
   beams_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
@@ -206,8 +193,9 @@ Color PhotonMapperIntegrator::beamEstimate(const Ray& ray, float tMax, const Med
 Color PhotonMapperIntegrator::volumeEstimate(const Medium& medium, const Vec3& x,
                                              const Vec3& wo) const {
   thread_local KnnResult scratch;
-  return volumeRadianceEstimate(photons_.maps[kVolumeMap], medium.phase(), x, wo, volumeLookupSize_,
-                                volumeRadius_ * volumeRadius_, scratch, shrink_);
+  return volumeRadianceEstimate(photons_.maps[kVolumeMap], medium.phase(), x, wo,
+                                settings_.volumeLookupSize, volumeRadius_ * volumeRadius_, scratch,
+                                shrink_);
 }
 
 Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tMax,
@@ -239,11 +227,11 @@ Color PhotonMapperIntegrator::march(const Scene& scene, const Ray& ray, float tM
 Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit& hit,
                                             const Frame& frame, const Vec3& wo,
                                             const Medium* medium, Rng& rng) const {
-  if (directSamples_ == 0) return Color(0.0f);
+  if (settings_.directSamples == 0) return Color(0.0f);
   Color sum(0.0f);
-  for (int i = 0; i < directSamples_; ++i)
+  for (int i = 0; i < settings_.directSamples; ++i)
     sum += sampleDirectLight(scene, hit.p, wo, medium, &hit, &frame, rng).value;
-  return sum / float(directSamples_);
+  return sum / float(settings_.directSamples);
 }
 
 Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
@@ -271,7 +259,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
       beta *= medium->transmittance(ray, tMax, rng);
       if (beta.isBlack()) break;
     }
-    const bool emission = countEmission && !(hideEmitters_ && depth == 0);
+    const bool emission = countEmission && !(settings_.hideEmitters && depth == 0);
     if (!found) {
       if (scene.environment && emission) L += beta * scene.environment->Le({}, -ray.d);
       break;
@@ -292,21 +280,22 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
       // the photon maps, read directly through it (no final gather).
       const BSDFContext diffuse(TransportMode::Radiance, kDiffuseLobe, hit.uv);
       thread_local KnnResult scratch;
-      Color Ls = surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, diffuse, hit, frame, wo,
-                                         lookupSize_, causticRadius_ * causticRadius_, scratch);
+      Color Ls =
+          surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, diffuse, hit, frame, wo,
+                                  settings_.lookupSize, causticRadius_ * causticRadius_, scratch);
       Ls += surfaceRadianceEstimate(photons_.maps[kGlobalMap], *bsdf, diffuse, hit, frame, wo,
-                                    lookupSize_, globalRadius_ * globalRadius_, scratch);
+                                    settings_.lookupSize, globalRadius_ * globalRadius_, scratch);
       L += beta * Ls;
     }
     // Glossy and delta lobes continue the path, sampled alone.
-    if (!bsdf->hasSpecular() || (maxDepth_ >= 0 && depth + 2 > maxDepth_)) break;
+    if (!bsdf->hasSpecular() || (settings_.maxDepth >= 0 && depth + 2 > settings_.maxDepth)) break;
     const BSDFContext ctx(TransportMode::Radiance, kGlossyLobe | kDeltaLobe, hit.uv);
     const Vec3 woL = frame.toLocal(wo);
-    if (depth == 0 && glossySamples_ > 1 && (bsdf->lobes() & kGlossyLobe)) {
+    if (depth == 0 && settings_.glossySamples > 1 && (bsdf->lobes() & kGlossyLobe)) {
       // The first glossy surface a camera ray meets is integrated with glossySamples
       // directions (Mitsuba's glossySamples); each goes on as a path of its own.
       Color sum(0.0f);
-      for (int i = 0; i < glossySamples_; ++i) {
+      for (int i = 0; i < settings_.glossySamples; ++i) {
         BSDFSample bs;
         float uLobe = rng.next1D();
         if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) continue;
@@ -315,7 +304,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
         sum += bs.weight * trace(scene, spawnRay(hit, wi), Scene::mediumAfter(hit, wi, medium), 1,
                                  bs.delta, rng);
       }
-      L += beta * sum / float(glossySamples_);
+      L += beta * sum / float(settings_.glossySamples);
       break;
     }
     BSDFSample bs;
@@ -330,7 +319,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     countEmission = bs.delta;
     medium = Scene::mediumAfter(hit, wi, medium);
     ray = spawnRay(hit, wi);
-    if (depth >= rrDepth_ && !survivesRoulette(beta, depth, rng)) break;
+    if (depth >= settings_.rrDepth && !survivesRoulette(beta, depth, rng)) break;
   }
   return L;
 }

@@ -52,13 +52,10 @@ class PhotonMapperIntegrator final : public Integrator {
   Color directSurface(const Scene& scene, const SurfaceHit& hit, const Frame& frame, const Vec3& wo,
                       const Medium* medium, Rng& rng) const;
 
-  // Parameters.
+  // Parameters, and what the loops test often, derived from them.
   PhotonMapperSettings settings_;
-  std::array<uint64_t, kMapKinds> wanted_;
-  int directSamples_, glossySamples_, maxDepth_, rrDepth_, lookupSize_, volumeLookupSize_;
-  float globalRadiusFrac_, causticRadiusFrac_, volumeRadiusFrac_, stepParam_;
-  float radiusScale_, alpha_;
-  bool hideEmitters_, sampledDirect_, beam_, fixedRadii_, biweight_;
+  std::array<uint64_t, kMapKinds> wanted_;  // the map counts, by map kind
+  bool beam_, sampledDirect_, fixedRadii_, biweight_;
   // Per pass.
   PhotonTracingResult photons_;
   float globalRadius_ = 0, causticRadius_ = 0, volumeRadius_ = 0, step_ = 0, shrink_ = 1;
