@@ -139,7 +139,7 @@
 
   <!-- The haze fills the hall up to just below the truss. -->
   <shape type="cube">
-    <transform name="toWorld"><scale x="12" y="2.5" z="12"/><translate y="2.5"/></transform>
+    <transform name="toWorld"><scale x="12" y="2.505" z="12"/><translate y="2.495"/></transform>
     <ref name="interior" id="haze"/>
   </shape>
 </scene>

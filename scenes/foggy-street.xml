@@ -438,7 +438,7 @@
   </shape>
   <!-- The fog fills the street. -->
   <shape type="cube">
-    <transform name="toWorld"><scale x="9" y="6" z="24"/><translate y="6" z="-8"/></transform>
+    <transform name="toWorld"><scale x="9" y="6.005" z="24"/><translate y="5.995" z="-8"/></transform>
     <ref name="interior" id="fog"/>
   </shape>
 </scene>

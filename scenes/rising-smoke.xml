@@ -63,8 +63,8 @@
   <!-- The plume's box, index-matched, holding the smoke. -->
   <shape type="cube">
     <transform name="toWorld">
-      <scale x="1" y="1.5" z="1"/>
-      <translate y="1.5"/>
+      <scale x="1" y="1.505" z="1"/>
+      <translate y="1.495"/>
     </transform>
     <ref name="interior" id="smoke"/>
   </shape>

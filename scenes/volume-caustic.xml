@@ -81,9 +81,11 @@
     <ref name="exterior" id="fog"/>
   </shape>
 
-  <!-- The fog: an index-matched box below the light. -->
+  <!-- The fog: an index-matched box below the light, holding the camera. Its bottom lies
+       below the floor: a medium boundary in the plane of another surface makes rays that
+       cross it first skip that surface (the floor lost a third of its light that way). -->
   <shape type="cube">
-    <transform name="toWorld"><scale x="3" y="1.45" z="3.5"/><translate y="1.45"/></transform>
+    <transform name="toWorld"><scale x="3" y="1.475" z="5"/><translate y="1.425"/></transform>
     <ref name="interior" id="fog"/>
   </shape>
 </scene>
