@@ -56,6 +56,12 @@ find_path(OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
 find_path(NANOVDB_INCLUDE_DIR nanovdb/NanoVDB.h REQUIRED)
 find_library(OPENVDB_LIBRARY openvdb REQUIRED)
 pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
+# MPI (Debian's OpenMPI, which scripts/setup.sh installs): `mpirun -np N haze render ...`
+# spreads a render's passes over the ranks. On by default when found.
+option(HAZE_MPI "Build with MPI when it is found" ON)
+if(HAZE_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
@@ -101,6 +107,11 @@ target_include_directories(hazelib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(hazelib PUBLIC embree TBB::tbb PkgConfig::OIIO pugixml::pugixml
   fmt::fmt tinyobjloader::tinyobjloader ZLIB::ZLIB ${OPENVDB_LIBRARY} PkgConfig::IMATH)
 target_include_directories(hazelib PRIVATE ${OPENVDB_INCLUDE_DIR} ${NANOVDB_INCLUDE_DIR})
+if(MPI_CXX_FOUND)
+  target_compile_definitions(hazelib PUBLIC HAZE_HAVE_MPI=1)
+  target_link_libraries(hazelib PUBLIC MPI::MPI_CXX)
+  message(STATUS "haze: building with MPI (${MPI_CXX_LIBRARIES})")
+endif()
 
 add_executable(haze src/app/main.cpp)
 target_link_libraries(haze PRIVATE hazelib)

@@ -8,6 +8,7 @@ PKGS=(cmake ninja-build g++ pkg-config
       libembree-dev libtbb-dev libopenimageio-dev libpugixml-dev
       libcli11-dev libfmt-dev libtinyobjloader-dev libopenvdb-dev libnanovdb-dev libboost-dev
       zlib1g-dev
+      openmpi-bin libopenmpi-dev
       libgtest-dev libbenchmark-dev
       colord-data)  # colord-data: the CIE 1931 colour matching functions (spectra to RGB)
 if [ "${1:-}" = --chromium ]; then PKGS=(chromium); fi

@@ -11,5 +11,7 @@ target_include_directories(haze_tests PRIVATE ${OPENVDB_INCLUDE_DIR})
 # The gallery page in headless Chromium (installs Debian's chromium when it runs).
 add_test(NAME CheckScenesTool COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_scenes_test.sh
          $<TARGET_FILE:haze>)
+add_test(NAME CheckpointCli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/checkpoint_cli_test.sh
+         $<TARGET_FILE:haze>)
 add_test(NAME GalleryPage COMMAND bash ${CMAKE_SOURCE_DIR}/tests/gallery_page_test.sh)
 set_tests_properties(GalleryPage PROPERTIES TIMEOUT 900)

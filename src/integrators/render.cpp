@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/log.h"
 
@@ -29,6 +30,33 @@ std::string duration(double s) {
 }
 }  // namespace
 
+int64_t plannedPasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt) {
+  if (opt.passCount >= 0) return opt.passCount;
+  const int askedSpp = opt.spp > 0 ? opt.spp : scene.sampleCount;
+  const int perPass = std::max(1, integrator.samplesPerPass(scene, askedSpp));
+  const int64_t targetSpp = opt.spp > 0 ? opt.spp : (opt.timeLimit >= 0 ? -1 : scene.sampleCount);
+  return targetSpp > 0 ? std::max<int64_t>(1, (targetSpp + perPass - 1) / perPass) : -1;
+}
+
+Image imageOf(const Scene& scene, const RenderState& state) {
+  Image img = imageOf(scene.camera->width(), scene.camera->height(), state);
+  if (scene.film.ldr) img.toneMap = scene.film.toneMap;
+  return img;
+}
+
+Image imageOf(int width, int height, const RenderState& state) {
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(size_t(img.width) * size_t(img.height));
+  double inv = state.samples > 0 ? 1.0 / double(state.samples) : 0.0;
+  for (size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] =
+        Color(float(state.sum.value(3 * i) * inv), float(state.sum.value(3 * i + 1) * inv),
+              float(state.sum.value(3 * i + 2) * inv));
+  return img;
+}
+
 Image render(const Scene& scene, Integrator& integrator, const RenderOptions& opt,
              RenderStats& stats) {
   using Clock = std::chrono::steady_clock;
@@ -37,24 +65,45 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   bool timed = opt.timeLimit >= 0;
   const int askedSpp = opt.spp > 0 ? opt.spp : scene.sampleCount;
   const int perPass = std::max(1, integrator.samplesPerPass(scene, askedSpp));
-  const int64_t targetSpp = opt.spp > 0 ? opt.spp : (timed ? -1 : scene.sampleCount);
-  const int64_t maxPasses =
-      targetSpp > 0 ? std::max<int64_t>(1, (targetSpp + perPass - 1) / perPass) : int64_t(1) << 40;
+  const int64_t targetSpp = opt.passCount >= 0 ? opt.passCount * perPass
+                            : opt.spp > 0      ? opt.spp
+                                               : (timed ? -1 : scene.sampleCount);
+  const int64_t planned = plannedPasses(scene, integrator, opt);
+  const int64_t endPass = planned >= 0 ? opt.firstPass + planned : int64_t(1) << 40;
+  const int members = opt.group ? opt.group->size() : 1;
+  const int me = opt.group ? opt.group->rank() : 0;
 
-  std::vector<double> sum(size_t(w) * size_t(h) * 3, 0.0);
-  // A round adds into its own buffer, which joins `sum` only if the round was not
-  // interrupted: the image is always that of whole rounds.
-  std::vector<double> roundSum(sum.size(), 0.0);
+  RenderState st;
+  if (opt.resume) {
+    st = *opt.resume;
+    if (st.sum.size() != size_t(w) * size_t(h) * 3)
+      throw std::logic_error("render: the state to resume is for another film size");
+    if (me != 0) {  // member 0 carries the resumed sums; the others add their own passes
+      st.sum.clear();
+      st.passes = st.samples = 0;
+      st.nonFinite = 0;
+    }
+  } else {
+    st.nextPass = opt.firstPass;
+    st.sum = FilmSum(size_t(w) * size_t(h) * 3);
+  }
+  const double before = st.seconds;  // earlier sessions of this render
+  const double budget = timed ? opt.timeLimit - before : -1;
+  // A round adds into its own buffer, which joins the sums only if the round was not
+  // interrupted: the image is always that of whole rounds. With a group, a pass joins
+  // only once every member has finished its own: the sums always hold whole steps.
+  FilmSum roundSum(st.sum.size());
+  FilmSum passSum(members > 1 ? st.sum.size() : 0);
   integrator.setInterrupt(opt.interrupt);
   auto interrupted = [&] { return opt.interrupt && opt.interrupt->load(); };
-  std::atomic<uint64_t> nonFinite{0};
+  std::atomic<uint64_t> nonFinite{st.nonFinite};
   auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  bool tty = opt.progress && isatty(fileno(stderr));
+  bool tty = opt.progress && isatty(fileno(stderr)) && me == 0;
   // Samples [first, first + count) of every pixel into roundSum; false if interrupted
   // (some tiles were left out).
   auto renderRound = [&](uint64_t first, int count) {
-    std::fill(roundSum.begin(), roundSum.end(), 0.0);
+    roundSum.clear();
     std::atomic<bool> skipped{false};
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 8, 0, w, 8), [&](const auto& r) {
       if (interrupted()) {
@@ -64,7 +113,9 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       for (int y = r.rows().begin(); y < r.rows().end(); ++y)
         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
           size_t pix = size_t(y) * size_t(w) + size_t(x);
-          double acc[3] = {0, 0, 0};
+          // Each sample in fixed point: the sums are exact, whatever rounds, passes or
+          // ranks the samples are grouped in.
+          Int128 acc[3] = {0, 0, 0};
           for (int s = 0; s < count; ++s) {
             Rng rng(mixSeed(opt.seed, pix, first + uint64_t(s)));
             Vec2 off = scene.film.filter.sampleOffset(rng);
@@ -75,49 +126,59 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
             Color L = integrator.Li(scene, cr.ray, rng,
                                     pixelSampleIndex(opt.seed, pix, first + uint64_t(s)));
             if (cr.weight != 1.0f) L *= cr.weight;
-            if (!L.isFinite()) {
+            if (!L.isFinite() || !(L.maxValue() <= FilmSum::kMaxAdd) ||
+                !(-L.minValue() <= FilmSum::kMaxAdd)) {
               nonFinite.fetch_add(1, std::memory_order_relaxed);
               continue;
             }
-            for (int c = 0; c < 3; ++c) acc[c] += L[c];
+            for (int c = 0; c < 3; ++c) acc[c] += FilmSum::toFixed(L[c]);
           }
-          for (int c = 0; c < 3; ++c) roundSum[3 * pix + size_t(c)] = acc[c];
+          for (int c = 0; c < 3; ++c) roundSum.data()[3 * pix + size_t(c)] = acc[c];
         }
     });
     return !skipped;
   };
-  int64_t pass = 0, samples = 0, passesKept = 0;
   bool warned = false;
-  stats.interrupted = false;
+  stats = RenderStats();
   if (timed)
     integrator.setDeadline(start + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(opt.timeLimit)));
+                                       std::chrono::duration<double>(std::max(0.0, budget))));
   double secondsPerSample = 0;  // in the last round (timed renders size rounds by it)
-  for (; pass < maxPasses && !stats.interrupted; ++pass) {
-    if (pass > 0) {
-      if (interrupted()) {
+  double lastCheckpoint = 0;
+  double agreedT = 0;  // with a group: the slowest member's time after the last step
+  int64_t steps = 0, sessionSamples = 0;
+  auto checkpointDue = [&](double t) {
+    return opt.checkpoint && opt.checkpointEvery >= 0 && t - lastCheckpoint >= opt.checkpointEvery;
+  };
+  while (st.nextPass < endPass && !stats.interrupted) {
+    if (timed && budget <= 0) break;
+    if (steps > 0) {
+      if (interrupted() && members == 1) {
         stats.interrupted = true;
         break;
       }
       // Start another pass only if it is expected to end within the budget.
-      double t = elapsed(), perPassTime = t / double(pass);
-      if (timed && t + perPassTime > opt.timeLimit) break;
+      double t = members > 1 ? agreedT : elapsed(), perStep = t / double(steps);
+      if (timed && t + perStep > budget) break;
     }
-    integrator.beginPass(scene, int(std::min<int64_t>(pass, INT32_MAX)), opt.seed);
-    if (interrupted()) {  // during the pass's photon tracing
-      stats.interrupted = true;
-      break;
+    const int64_t pass = st.nextPass + me;
+    int round = me == 0 ? st.nextSample : 0;
+    bool timeUp = false, stop = false, passStarted = round > 0;
+    if (members > 1) passSum.clear();
+    if (pass < endPass) {
+      integrator.beginPass(scene, int(std::min<int64_t>(pass, INT32_MAX)), opt.seed);
+      stop = interrupted();  // during the pass's photon tracing
     }
     const uint64_t passFirst = uint64_t(pass) * uint64_t(perPass);
-    bool passKept = false, timeUp = false;
-    for (int round = 0; round < perPass;) {
+    while (pass < endPass && !stop && round < perPass) {
       int count = std::min(kRoundSamples, perPass - round);
-      if (timed) {
+      if (timed && members == 1) {
         // The first round takes one sample per pixel to measure the speed; later ones
         // as many as end within the budget at the last round's speed (none if even one
         // does not). The image needs no particular rounds: samples are seeded by index.
-        const double left = opt.timeLimit - elapsed();
-        const double fit = samples == 0 ? 1.0 : left / std::max(secondsPerSample, 1e-9);
+        // (A group renders whole passes: its members' sums must be whole steps.)
+        const double left = budget - elapsed();
+        const double fit = sessionSamples == 0 ? 1.0 : left / std::max(secondsPerSample, 1e-9);
         if (fit < 1) {
           timeUp = true;
           break;
@@ -126,59 +187,101 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       }
       const double roundStart = elapsed();
       if (!renderRound(passFirst + uint64_t(round), count)) {  // drop the round
-        stats.interrupted = true;
+        stop = true;
         break;
       }
       secondsPerSample = (elapsed() - roundStart) / count;
-      for (size_t i = 0; i < sum.size(); ++i) sum[i] += roundSum[i];
-      if (!passKept) ++passesKept;
-      passKept = true;
-      samples += count;
+      (members > 1 ? passSum : st.sum).add(roundSum);
+      if (members == 1) {
+        if (!passStarted) ++st.passes;
+        st.samples += count;
+      }
+      passStarted = true;
+      sessionSamples += count;
       round += count;
       const double t = elapsed();
+      if (members == 1) {
+        st.nextSample = round;
+        if (round == perPass) ++st.nextPass, st.nextSample = 0;
+        if (checkpointDue(t)) {
+          st.seconds = before + t;
+          st.nonFinite = nonFinite.load();
+          opt.checkpoint(st);
+          lastCheckpoint = t;
+        }
+      }
       // Projected from the first two seconds, past the start-up's slow samples.
       if (!warned && targetSpp > 0 && t >= kProjectAfterSeconds) {
         warned = true;
-        const double projected = t / double(samples) * double(targetSpp);
+        const double projected = t / double(sessionSamples) * double(targetSpp - st.samples);
         if (projected > kLongRenderSeconds)
           logWarning(
               fmt::format("{} samples per pixel at this speed ({:.3g} s for the first {} "
                           "samples) take about {}; Ctrl-C stops the render and writes the "
                           "samples finished",
-                          targetSpp, t, samples, duration(projected)));
+                          targetSpp, t, sessionSamples, duration(projected)));
       }
       if (tty) {
         if (targetSpp > 0) {
-          double eta = t / double(samples) * double(targetSpp - samples);
+          const int64_t done = members == 1 ? st.samples : (st.nextPass - opt.firstPass) * perPass;
+          double eta = t / double(sessionSamples) * double(targetSpp - done) / double(members);
           std::fprintf(stderr,
                        "\rrendering: pass %lld/%lld, %lld spp (%3.0f%%), %.1fs, ETA %.1fs   ",
-                       (long long)(pass + 1), (long long)maxPasses, (long long)samples,
-                       100.0 * double(samples) / double(targetSpp), t, eta);
+                       (long long)(pass + 1), (long long)endPass, (long long)done,
+                       100.0 * double(done) / double(targetSpp), before + t, eta);
         } else {
           std::fprintf(stderr, "\rrendering: pass %lld, %.1fs of %.1fs   ", (long long)(pass + 1),
-                       t, opt.timeLimit);
+                       before + t, opt.timeLimit);
         }
         std::fflush(stderr);
       }
     }
-    if (timeUp) break;
+    ++steps;
+    if (members == 1) {
+      if (stop) stats.interrupted = true;
+      if (timeUp) break;
+      continue;
+    }
+    // A group: the step's passes join the sums only if no member was interrupted.
+    double t = elapsed();
+    bool anyStopped = stop;
+    opt.group->agree(t, anyStopped);
+    agreedT = t;
+    if (anyStopped) {
+      stats.interrupted = true;
+      break;
+    }
+    if (pass < endPass) {
+      st.sum.add(passSum);
+      ++st.passes;
+      st.samples += perPass;
+    }
+    st.nextPass = std::min(endPass, st.nextPass + members);
+    st.nextSample = 0;
+    if (checkpointDue(t)) {
+      st.seconds = before + t;
+      st.nonFinite = nonFinite.load();
+      RenderState whole = opt.group->reduce(st);
+      if (me == 0) opt.checkpoint(whole);
+      lastCheckpoint = t;
+    }
   }
   if (tty) std::fprintf(stderr, "\n");
-  stats.passes = passesKept;
-  stats.spp = samples;
-  stats.seconds = elapsed();
-  stats.nonFiniteSamples = nonFinite.load();
-
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.pixels.resize(size_t(w) * size_t(h));
-  if (scene.film.ldr) img.toneMap = scene.film.toneMap;
-  double inv = stats.spp > 0 ? 1.0 / double(stats.spp) : 0.0;
-  for (size_t i = 0; i < img.pixels.size(); ++i)
-    img.pixels[i] =
-        Color(float(sum[3 * i] * inv), float(sum[3 * i + 1] * inv), float(sum[3 * i + 2] * inv));
-  return img;
+  double t = elapsed();
+  if (opt.group) {
+    bool any = stats.interrupted;
+    opt.group->agree(t, any);
+    stats.interrupted = any;
+  }
+  st.seconds = before + t;
+  st.nonFinite = nonFinite.load();
+  RenderState whole = opt.group ? opt.group->reduce(st) : std::move(st);
+  if (opt.checkpoint && me == 0) opt.checkpoint(whole);
+  stats.passes = whole.passes;
+  stats.spp = whole.samples;
+  stats.seconds = t;
+  stats.nonFiniteSamples = whole.nonFinite;
+  return imageOf(scene, whole);
 }
 
 }  // namespace haze

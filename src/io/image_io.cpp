@@ -155,6 +155,7 @@ void writeImage(const std::string& path, const Image& img) {
   bool ldr = ext == ".png";
   OIIO::ImageSpec spec(img.width, img.height, 3,
                        ldr ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  for (const auto& [k, v] : img.attributes) spec.attribute("haze:" + k, v);
   if (!out->open(tmp.string(), spec))
     throw std::runtime_error(fmt::format("cannot write '{}': {}", path, out->geterror()));
   bool ok;
@@ -188,6 +189,11 @@ Image readImage(const std::string& path) {
   std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
     throw InputError(fmt::format("cannot read image '{}': {}", path, in->geterror()));
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    std::string name = p.name().string();
+    if (name.rfind("haze:", 0) == 0 && p.type() == OIIO::TypeDesc::STRING)
+      img.attributes.emplace_back(name.substr(5), p.get_string());
+  }
   img.pixels.resize(size_t(spec.width) * size_t(spec.height));
   for (size_t i = 0; i < img.pixels.size(); ++i) {
     const float* px = &data[i * size_t(spec.nchannels)];

@@ -2,6 +2,7 @@
 // that is renamed at the end, so a failed write never leaves a partial image.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/color.h"
@@ -13,6 +14,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<Color> pixels;  // row-major, top row first
   ToneMap toneMap;            // how 8-bit files are written (render() sets an ldrfilm's)
+  // Written into .exr and .png files as string attributes "haze:NAME" (not into .pfm or
+  // .hdr), and read back from them: what was rendered (haze merge reads them).
+  std::vector<std::pair<std::string, std::string>> attributes;
   Color& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
   const Color& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
 };

@@ -320,11 +320,13 @@ std::unique_ptr<Scene> loadScene(const std::string& path,
                                  const LoadOptions& options) {
   auto scene = std::make_unique<Scene>();
   scene->sourceFile = path;
+  xml::takeFilesRead();  // forget any earlier load's
   {
     Loader loader(*scene, defines, options);
     loader.loadRoot(path);
     loader.finish();
   }
+  scene->filesRead = xml::takeFilesRead();
   scene->finalize();
   if (!scene->camera) {
     logWarning(

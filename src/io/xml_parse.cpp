@@ -21,6 +21,14 @@ int File::lineOf(ptrdiff_t offset) const {
   return int(it - lineStarts.begin());
 }
 
+namespace {
+// Every XML file parsed and every file resolvePath found, in order, until taken.
+std::vector<std::string>& filesRead() {
+  static std::vector<std::string> files;
+  return files;
+}
+}  // namespace
+
 std::unique_ptr<File> parseFile(const std::string& path, const SourceLoc& from) {
   auto f = std::make_unique<File>();
   f->path = path;
@@ -34,6 +42,7 @@ std::unique_ptr<File> parseFile(const std::string& path, const SourceLoc& from) 
   std::ostringstream ss;
   ss << in.rdbuf();
   f->text = ss.str();
+  filesRead().push_back(path);
   f->lineStarts.push_back(0);
   for (size_t i = 0; i < f->text.size(); ++i)
     if (f->text[i] == '\n') f->lineStarts.push_back(i + 1);
@@ -52,7 +61,17 @@ std::vector<std::string>& searchDirs() {
   static std::vector<std::string> dirs;
   return dirs;
 }
+std::optional<std::string> record(std::optional<std::string> path) {
+  if (path) filesRead().push_back(*path);
+  return path;
+}
 }  // namespace
+
+std::vector<std::string> takeFilesRead() {
+  std::vector<std::string> out;
+  out.swap(filesRead());
+  return out;
+}
 
 SearchPaths::~SearchPaths() { searchDirs().resize(searchDirs().size() - added_); }
 void SearchPaths::add(const std::string& dir) {
@@ -60,7 +79,7 @@ void SearchPaths::add(const std::string& dir) {
   ++added_;
 }
 
-std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile) {
+static std::optional<std::string> findPath(const std::string& name, const std::string& fromFile) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::path p(name);
@@ -73,6 +92,10 @@ std::optional<std::string> resolvePath(const std::string& name, const std::strin
     if (fs::exists(q, ec)) return q.lexically_normal().string();
   }
   return std::nullopt;
+}
+
+std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile) {
+  return record(findPath(name, fromFile));
 }
 
 void Attributes::addDefault(const std::string& name, const std::string& value) {

@@ -92,6 +92,9 @@ void readProperty(const Attributes& attrs, const Node& n, Params& params);
 // directory, then in the working directory. None if neither exists.
 // Then in the folders of the SearchPaths alive (Mitsuba 3's <path>).
 std::optional<std::string> resolvePath(const std::string& name, const std::string& fromFile);
+// Every XML file parsed and every file resolvePath found since the last call, in the
+// order they were read (what a loaded scene is made of: its checkpoints' fingerprint).
+std::vector<std::string> takeFilesRead();
 // Folders added while a scene loads; they are forgotten when this object goes.
 class SearchPaths {
  public:

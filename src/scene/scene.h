@@ -19,6 +19,8 @@ namespace haze {
 class Scene {
  public:
   std::string sourceFile;
+  // The files the loader read (the scene file, includes, meshes, grids, images), in order.
+  std::vector<std::string> filesRead;
   std::vector<Shape> shapes;
   std::vector<std::shared_ptr<const BSDF>> bsdfs;
   std::vector<std::shared_ptr<Medium>> media;

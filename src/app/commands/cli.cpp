@@ -18,10 +18,11 @@ struct CommandLine::Impl {
   std::string infoScene, infoIntegrator;
   bool infoStrict = false, pluginsMarkdown = false;
   DiffArgs diffArgs;
+  MergeArgs mergeArgs;
   ConvertArgs convertArgs;
   SmokeArgs smokeArgs;
   CLI::App *render = nullptr, *info = nullptr, *diff = nullptr, *convert = nullptr,
-           *smoke = nullptr, *plugins = nullptr;
+           *smoke = nullptr, *plugins = nullptr, *merge = nullptr;
   Impl();
 };
 
@@ -49,6 +50,19 @@ CommandLine::Impl::Impl() {
   render->add_flag("-q,--quiet", r.quiet, "no progress or summary");
   render->add_flag("--strict", r.strict,
                    "parameters haze does not read are errors (default: warnings)");
+  render->add_option("--checkpoint", r.checkpoint,
+                     "write the render's state to this file every --checkpoint-every seconds "
+                     "and at the end (atomically: a killed render loses at most one interval)");
+  render->add_option("--checkpoint-every", r.checkpointEvery,
+                     "seconds between checkpoints (default 300; 0: after every round)");
+  render->add_option("--resume", r.resume,
+                     "continue the render saved in this checkpoint (the same scene and "
+                     "settings; it goes on checkpointing there unless --checkpoint says where)");
+  render->add_option("--preview", r.preview,
+                     "an image (.png .exr ...) rewritten at every checkpoint");
+  render->add_option("--passes", r.passes,
+                     "render only the passes FIRST to FIRST+COUNT-1 (FIRST:COUNT), with the "
+                     "seeds and radii of a whole render's; merge the parts with haze merge");
 
   info = app.add_subcommand("info", "print what a scene file loads");
   info->add_option("scene", infoScene, "scene file")->required();
@@ -70,6 +84,15 @@ CommandLine::Impl::Impl() {
   diff->add_option("--error-image", diffArgs.errorImage,
                    "write a false-colour picture of each pixel's relative squared error (log "
                    "scale, 1e-4 black to 1 white)");
+  merge = app.add_subcommand(
+      "merge", "add partial renders of one scene (haze render --passes) into one image");
+  merge
+      ->add_option("parts", mergeArgs.inputs,
+                   "the parts: .exr images haze wrote, or checkpoint files (bit-exact)")
+      ->required();
+  merge->add_option("-o,--output", mergeArgs.outputs, "merged image; repeatable")->required();
+  merge->add_option("--checkpoint", mergeArgs.checkpoint,
+                    "also write the merged render's checkpoint (parts given as checkpoints)");
   convert = app.add_subcommand("convert", "convert an image (e.g. .pfm or .exr to .png)");
   convert->add_option("input", convertArgs.input, "image to read")->required();
   convert->add_option("output", convertArgs.output, "image to write (.exr .pfm .hdr .png)")
@@ -110,6 +133,7 @@ int CommandLine::run() {
       return runRender(c.r);
     }
     if (*c.diff) return runDiff(c.diffArgs);
+    if (*c.merge) return runMerge(c.mergeArgs);
     if (*c.convert) return runConvert(c.convertArgs);
     std::map<std::string, std::string> defs;
     for (const auto& d : c.infoDefines) addDefine(defs, d);

@@ -23,8 +23,20 @@ struct RenderArgs {
   std::string maxMemory;  // empty: available memory less a margin
   std::string size;       // WIDTHxHEIGHT replacing the film's; empty: the scene's
   bool quiet = false;
-  bool strict = false;  // parameters haze does not read are errors
+  bool strict = false;           // parameters haze does not read are errors
+  std::string checkpoint;        // write the render's state here (empty: none)
+  double checkpointEvery = 300;  // seconds between checkpoints
+  std::string resume;            // continue the render of this checkpoint
+  std::string preview;           // an image rewritten at every checkpoint
+  std::string passes;            // FIRST:COUNT (empty: from 0, as spp or --time ask)
 };
+
+struct MergeArgs {
+  std::vector<std::string> inputs;  // partial renders: images or checkpoints
+  std::vector<std::string> outputs;
+  std::string checkpoint;  // also write the merged checkpoint (inputs all checkpoints)
+};
+int runMerge(const MergeArgs& args);
 
 struct DiffArgs {
   std::string image, reference;

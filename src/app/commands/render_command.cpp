@@ -12,15 +12,20 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <tuple>
 #include <utility>
 
 #include "app/commands/commands.h"
+#include "app/commands/mpi_group.h"
+#include "app/commands/parts.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/memory.h"
+#include "integrators/checkpoint.h"
 #include "integrators/integrator.h"
 #include "integrators/render.h"
 #include "io/image_io.h"
@@ -106,8 +111,13 @@ std::pair<int, int> parseFilmSize(const std::string& text) {
 }
 }  // namespace
 
-int runRender(const RenderArgs& args) {
+int runRender(const RenderArgs& argsIn) {
   using Clock = std::chrono::steady_clock;
+  // Under MPI, rank 0 alone reports and writes (the render loop checkpoints on it alone).
+  PassGroup* group = mpiGroup();
+  const bool lead = mpiRank() == 0;
+  RenderArgs args = argsIn;
+  if (!lead) args.quiet = true;
   setLogQuiet(args.quiet);
   if (args.outputs.empty()) throw InputError("render needs an output file (-o OUT.exr)");
   for (const auto& o : args.outputs) checkOutputPath(o);
@@ -175,11 +185,56 @@ int runRender(const RenderArgs& args) {
   opt.seed = args.seed;
   opt.interrupt = &gInterrupt;
   opt.progress = !args.quiet;
+  opt.group = group;
+  if (!args.passes.empty()) {
+    const PassRange r = parsePassesOption(args.passes);
+    opt.firstPass = r.first;
+    opt.passCount = r.count;
+  }
+  const std::vector<std::pair<std::string, std::string>> defines(args.defines.begin(),
+                                                                 args.defines.end());
+  const Fingerprint fingerprint = renderFingerprint(*scene, *integrator, opt, defines);
+  std::optional<Checkpoint> resumed;
+  if (!args.resume.empty()) {
+    resumed = readCheckpoint(args.resume);
+    std::string diff = resumed->fingerprint.difference(fingerprint);
+    if (!diff.empty())
+      throw InputError(SourceLoc{args.resume, 0},
+                       "the checkpoint is of another render and cannot be resumed here: " + diff);
+    opt.resume = &resumed->state;
+  }
+  // --resume goes on checkpointing into its file unless --checkpoint names another.
+  const std::string checkpointPath = args.checkpoint.empty() ? args.resume : args.checkpoint;
+  if (!checkpointPath.empty()) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::path(checkpointPath).parent_path();
+    if (!dir.empty() && !fs::is_directory(dir))
+      throw InputError(fmt::format("--checkpoint '{}': directory '{}' does not exist",
+                                   checkpointPath, dir.string()));
+  }
+  if (!(args.checkpointEvery >= 0 && std::isfinite(args.checkpointEvery)))
+    throw InputError(fmt::format("--checkpoint-every must be a number of seconds >= 0, got {}",
+                                 args.checkpointEvery));
+  if (!args.preview.empty()) checkOutputPath(args.preview);
+  opt.checkpointEvery = checkpointPath.empty() && args.preview.empty() ? -1 : args.checkpointEvery;
+  RenderState last;  // the final state's counters (its sums stay in the render)
+  const int width = scene->camera->width(), height = scene->camera->height();
+  opt.checkpoint = [&](const RenderState& s) {
+    last.nextPass = s.nextPass;
+    last.nextSample = s.nextSample;
+    last.passes = s.passes;
+    last.samples = s.samples;
+    last.seconds = s.seconds;
+    if (!checkpointPath.empty()) writeCheckpoint(checkpointPath, fingerprint, width, height, s);
+    if (!args.preview.empty()) writeImage(args.preview, imageOf(*scene, s));
+  };
   gInterrupt = false;
   auto previous = std::signal(SIGINT, onSigint);
   RenderStats stats;
   Image img = render(*scene, *integrator, opt, stats);
   std::signal(SIGINT, previous);
+  if (!lead) return 0;
+  img.attributes = renderAttributes(fingerprint, opt.firstPass, last);
   for (const auto& o : args.outputs) writeImage(o, img);
 
   uint64_t rays = scene->accel.raysTraced();
@@ -190,9 +245,11 @@ int runRender(const RenderArgs& args) {
     fmt::print(
         stderr,
         "haze: {} ({}), load {:.2f}s, render {:.2f}s, {} passes, {} spp, {} threads, "
-        "{} rays, peak memory {:.0f} MiB{}{}{}\n",
+        "{} rays, peak memory {:.0f} MiB{}{}{}{}\n",
         args.outputs.front(), integrator->name(), loadSeconds, stats.seconds, stats.passes,
-        stats.spp, threads, rays, mem, extra,
+        stats.spp,
+        group ? fmt::format("{} ranks x {}", group->size(), threads) : fmt::format("{}", threads),
+        rays, mem, extra, group ? " (rays, memory and the photon figures: rank 0's)" : "",
         stats.nonFiniteSamples
             ? fmt::format(", {} non-finite samples dropped", stats.nonFiniteSamples)
             : "",
@@ -208,10 +265,11 @@ int runRender(const RenderArgs& args) {
         "  \"width\": {},\n  \"height\": {},\n  \"load_seconds\": {},\n  \"render_seconds\": {},\n"
         "  \"passes\": {},\n  \"spp\": {},\n  \"threads\": {},\n  \"rays\": {},\n"
         "  \"peak_memory_mib\": {},\n  \"memory_estimate_mib\": {},\n"
-        "  \"nonfinite_samples\": {},\n  \"interrupted\": {}",
+        "  \"nonfinite_samples\": {},\n  \"interrupted\": {},\n  \"passes_done\": \"{}\"",
         args.scene, integrator->name(), args.outputs.front(), img.width, img.height, loadSeconds,
         stats.seconds, stats.passes, stats.spp, threads, rays, mem, double(estimate) / kMiB,
-        stats.nonFiniteSamples, stats.interrupted ? "true" : "false");
+        stats.nonFiniteSamples, stats.interrupted ? "true" : "false",
+        formatPassList({{opt.firstPass, last.nextPass - opt.firstPass}}));
     for (const auto& [k, v] : integrator->statistics()) js << fmt::format(",\n  \"{}\": {}", k, v);
     js << "\n}\n";
   }
