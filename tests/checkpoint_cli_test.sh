@@ -98,6 +98,27 @@ if "$haze" render --help | grep -q -- '--passes' && command -v mpirun > /dev/nul
       || fail "mpirun -np $n: status $?"
     cmp -s "$tmp/whole.pfm" "$tmp/mpi-$n.pfm" || fail "mpirun -np $n differs from one process"
   done
+  # A rank killed mid-render ends the job non-zero; its last checkpoint resumes, in one
+  # process, to the bytes of the whole render.
+  mpirun --oversubscribe -np 2 "$haze" render "$scene" "${common[@]}" --threads 1 --passes 0:6 \
+    -o "$tmp/mpi-killed.pfm" --checkpoint "$tmp/mpi-kill.ckpt" --checkpoint-every 0 \
+    > "$tmp/mpirun.log" 2>&1 &
+  job=$!
+  for _ in $(seq 300); do [ -f "$tmp/mpi-kill.ckpt" ] && break; sleep 0.02; done
+  [ -f "$tmp/mpi-kill.ckpt" ] || fail "no checkpoint from the MPI job"
+  rank=$(pgrep -n -f "mpi-kill.ckpt --checkpoint-every" | head -1)
+  [ -n "$rank" ] && kill -9 "$rank"
+  wait $job
+  status=$?
+  out=$(cat "$tmp/mpirun.log")
+  if [ -f "$tmp/mpi-killed.pfm" ]; then
+    echo "checkpoint_cli_test: the MPI job ended before a rank was killed"
+  else
+    [ $status -ne 0 ] || fail "mpirun exited 0 after a rank was killed"
+  fi
+  "$haze" render "$scene" "${common[@]}" --passes 0:6 -o "$tmp/mpi-resumed.pfm" \
+    --resume "$tmp/mpi-kill.ckpt" || fail "resume of the killed MPI job's checkpoint"
+  cmp -s "$tmp/whole.pfm" "$tmp/mpi-resumed.pfm" || fail "the killed MPI job, resumed, differs"
   # A job whose ranks fail exits non-zero (and does not hang).
   out=$(mpirun --oversubscribe -np 2 "$haze" render "$tmp/none.xml" -o "$tmp/x.pfm" 2>&1)
   [ $? -ne 0 ] || fail "mpirun with a failing rank exited 0"
