@@ -97,6 +97,12 @@ if "$haze" render --help | grep -q -- '--passes' && command -v mpirun > /dev/nul
       --passes 0:6 -o "$tmp/mpi-$n.pfm" --checkpoint "$tmp/mpi-$n.ckpt" 2>&1) \
       || fail "mpirun -np $n: status $?"
     cmp -s "$tmp/whole.pfm" "$tmp/mpi-$n.pfm" || fail "mpirun -np $n differs from one process"
+    # The ranks tracing each pass's photons together and splitting its rows.
+    out=$(mpirun --oversubscribe -np $n "$haze" render "$scene" "${common[@]}" --threads 1 \
+      --passes 0:6 --mpi-photons -o "$tmp/mpi-photons-$n.pfm" 2>&1) \
+      || fail "mpirun -np $n --mpi-photons: status $?"
+    cmp -s "$tmp/whole.pfm" "$tmp/mpi-photons-$n.pfm" \
+      || fail "mpirun -np $n --mpi-photons differs from one process"
   done
   # A rank killed mid-render ends the job non-zero; its last checkpoint resumes, in one
   # process, to the bytes of the whole render.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <thread>
 
 namespace haze {
 
@@ -51,8 +53,16 @@ void Accel::build(const std::vector<Shape>& shapes) {
   rtcCommitScene(scene_);
 }
 
+uint64_t Accel::raysTraced() const {
+  uint64_t n = 0;
+  for (const RayCount& c : rays_) n += c.n.load(std::memory_order_relaxed);
+  return n;
+}
+
 bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
-  rays_.fetch_add(1, std::memory_order_relaxed);
+  thread_local const size_t slot =
+      std::hash<std::thread::id>()(std::this_thread::get_id()) % kRaySlots;
+  rays_[slot].n.fetch_add(1, std::memory_order_relaxed);
   if (shapes_->empty()) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

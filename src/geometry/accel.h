@@ -39,13 +39,20 @@ class Accel {
   void build(const std::vector<Shape>& shapes);
   // Closest hit along ray within (tMin, ray.tMax); false if none.
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
-  uint64_t raysTraced() const { return rays_.load(std::memory_order_relaxed); }
+  uint64_t raysTraced() const;
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   const std::vector<Shape>* shapes_ = nullptr;
-  mutable std::atomic<uint64_t> rays_{0};
+  // The rays counted, in slots of a cache line each that threads pick by a hash of their
+  // id: one shared counter made every intersection of every thread contend for the
+  // same line (a fifth of the photon tracer's time on 2 threads, measured with perf).
+  struct alignas(64) RayCount {
+    std::atomic<uint64_t> n{0};
+  };
+  static constexpr size_t kRaySlots = 64;
+  mutable RayCount rays_[kRaySlots];
 };
 
 // Offset for spawning rays off a surface, relative to the magnitude of the point.

@@ -12,6 +12,7 @@
 
 #include "core/color.h"
 #include "core/rng.h"
+#include "photons/photon_exchange.h"
 #include "scene/scene.h"
 
 namespace haze {
@@ -62,10 +63,13 @@ class Integrator {
   // The end of a --time budget: long work inside a pass stops there, keeping what it
   // finished (none: no budget).
   void setDeadline(std::optional<std::chrono::steady_clock::time_point> t) { deadline_ = t; }
+  // Processes that trace each pass's photons together (null: this one alone).
+  void setPhotonExchange(PhotonExchange* e) { exchange_ = e; }
 
  protected:
   const std::atomic<bool>* interrupt_ = nullptr;
   std::optional<std::chrono::steady_clock::time_point> deadline_;
+  PhotonExchange* exchange_ = nullptr;
 };
 
 // Builds the integrator named by props.pluginType(); unknown names or parameters throw

@@ -72,6 +72,8 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   const int64_t endPass = planned >= 0 ? opt.firstPass + planned : int64_t(1) << 40;
   const int members = opt.group ? opt.group->size() : 1;
   const int me = opt.group ? opt.group->rank() : 0;
+  const bool share = members > 1 && opt.sharePhotons;
+  if (share) integrator.setPhotonExchange(opt.group->photonExchange());
 
   RenderState st;
   if (opt.resume) {
@@ -110,7 +112,8 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
         skipped = true;
         return;
       }
-      for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+      for (int y = r.rows().begin(); y < r.rows().end(); ++y) {
+        if (share && y % members != me) continue;  // another member's row
         for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
           size_t pix = size_t(y) * size_t(w) + size_t(x);
           // Each sample in fixed point: the sums are exact, whatever rounds, passes or
@@ -135,6 +138,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
           }
           for (int c = 0; c < 3; ++c) roundSum.data()[3 * pix + size_t(c)] = acc[c];
         }
+      }
     });
     return !skipped;
   };
@@ -161,8 +165,10 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       double t = members > 1 ? agreedT : elapsed(), perStep = t / double(steps);
       if (timed && t + perStep > budget) break;
     }
-    const int64_t pass = st.nextPass + me;
-    int round = me == 0 ? st.nextSample : 0;
+    // A member's pass: its own, or with shared photons the one all render together.
+    const int64_t pass = share ? st.nextPass : st.nextPass + me;
+    int round = me == 0 || share ? st.nextSample : 0;
+    const int firstRound = round;
     bool timeUp = false, stop = false, passStarted = round > 0;
     if (members > 1) passSum.clear();
     if (pass < endPass) {
@@ -253,10 +259,12 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
     }
     if (pass < endPass) {
       st.sum.add(passSum);
-      ++st.passes;
-      st.samples += perPass;
+      if (!share || me == 0) {  // with shared photons, member 0 counts the pass
+        if (firstRound == 0) ++st.passes;
+        st.samples += perPass - firstRound;
+      }
     }
-    st.nextPass = std::min(endPass, st.nextPass + members);
+    st.nextPass = std::min(endPass, st.nextPass + (share ? 1 : members));
     st.nextSample = 0;
     if (checkpointDue(t)) {
       st.seconds = before + t;

@@ -27,7 +27,8 @@ struct RenderState {
 };
 
 // The processes that share one render (MPI ranks); see app/commands/mpi_group.cpp. The
-// render loop gives member r the passes nextPass + r, nextPass + size + r, ...
+// render loop gives member r the passes nextPass + r, nextPass + size + r, ... (or, with
+// RenderOptions::sharePhotons, every member every pass and every size()-th row).
 class PassGroup {
  public:
   virtual ~PassGroup() = default;
@@ -39,6 +40,8 @@ class PassGroup {
   // Every member calls it; member 0 gets the sum of all members' `part` (sums, passes,
   // samples, non-finite counts; nextPass and seconds as member 0's).
   virtual RenderState reduce(const RenderState& part) = 0;
+  // The same members as photon tracers of one pass (RenderOptions::sharePhotons).
+  virtual PhotonExchange* photonExchange() = 0;
 };
 
 struct RenderOptions {
@@ -59,6 +62,10 @@ struct RenderOptions {
   std::function<void(const RenderState&)> checkpoint;
   double checkpointEvery = -1;
   PassGroup* group = nullptr;  // none: this process renders every pass
+  // With a group: the members render each pass together, tracing its photons together
+  // (photon_exchange.h) and each taking every size()-th row of pixels, instead of a pass
+  // each (for passes of very many photons). The image is the same either way.
+  bool sharePhotons = false;
 };
 
 struct RenderStats {

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
 
 namespace haze {
 
@@ -194,6 +197,64 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   if (guard == kMaxEvents) out.guardHit = true;
 }
 
+namespace {
+// What one chunk of paths stored, in path order.
+struct ChunkOut {
+  std::array<std::vector<Photon>, kMapKinds> photons;
+  std::array<std::vector<uint32_t>, kMapKinds> pathEnd;  // photons after each path
+  PhotonBeams beams;
+  uint64_t guardHits = 0;
+  bool traced = false;  // false: skipped at an interrupt or the deadline
+};
+
+// A chunk as bytes, for the members of a PhotonExchange (who run the same binary).
+template <typename T>
+void putVector(std::string& out, const std::vector<T>& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const uint64_t n = v.size();
+  out.append(reinterpret_cast<const char*>(&n), sizeof(n));
+  out.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
+}
+template <typename T>
+void getVector(const std::string& in, size_t& at, std::vector<T>& v) {
+  uint64_t n = 0;
+  if (in.size() - at < sizeof(n)) throw std::runtime_error("photon exchange: a short chunk");
+  std::memcpy(&n, in.data() + at, sizeof(n));
+  at += sizeof(n);
+  if ((in.size() - at) / sizeof(T) < n) throw std::runtime_error("photon exchange: a short chunk");
+  v.resize(n);
+  std::memcpy(static_cast<void*>(v.data()), in.data() + at, n * sizeof(T));
+  at += n * sizeof(T);
+}
+std::string toBytes(const ChunkOut& o) {
+  std::string out;
+  out.push_back(o.traced ? 1 : 0);
+  out.append(reinterpret_cast<const char*>(&o.guardHits), sizeof(o.guardHits));
+  for (int m = 0; m < kMapKinds; ++m) {
+    putVector(out, o.photons[m]);
+    putVector(out, o.pathEnd[m]);
+  }
+  putVector(out, o.beams.beams);
+  putVector(out, o.beams.medium);
+  return out;
+}
+ChunkOut fromBytes(const std::string& in) {
+  ChunkOut o;
+  if (in.size() < 1 + sizeof(o.guardHits))
+    throw std::runtime_error("photon exchange: a short chunk");
+  o.traced = in[0] != 0;
+  std::memcpy(&o.guardHits, in.data() + 1, sizeof(o.guardHits));
+  size_t at = 1 + sizeof(o.guardHits);
+  for (int m = 0; m < kMapKinds; ++m) {
+    getVector(in, at, o.photons[m]);
+    getVector(in, at, o.pathEnd[m]);
+  }
+  getVector(in, at, o.beams.beams);
+  getVector(in, at, o.beams.medium);
+  return o;
+}
+}  // namespace
+
 PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings& settings) {
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
@@ -243,13 +304,6 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
     }
     nPaths = std::min(nPaths, maxPaths - next);
     uint64_t nChunks = (nPaths + chunk - 1) / chunk;
-    struct ChunkOut {
-      std::array<std::vector<Photon>, kMapKinds> photons;
-      std::array<std::vector<uint32_t>, kMapKinds> pathEnd;  // photons after each path
-      PhotonBeams beams;
-      uint64_t guardHits = 0;
-      bool traced = false;  // false: skipped at an interrupt or the deadline
-    };
     std::vector<ChunkOut> outs(nChunks);
     const uint64_t base = next;
     // Paths store photons only for the maps still filling: the others would drop them.
@@ -258,8 +312,11 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
     for (int m = 0; m < kMapKinds; ++m)
       if (done[m]) round.wanted[m] = 0;
     const bool mayCut = base > 0;  // the first round always runs whole
+    PhotonExchange* ex =
+        settings.exchange && settings.exchange->size() > 1 ? settings.exchange : nullptr;
+    auto mine = [&](uint64_t c) { return !ex || int(c % uint64_t(ex->size())) == ex->rank(); };
     tbb::parallel_for(uint64_t(0), nChunks, [&](uint64_t c) {
-      if (interrupted() || (mayCut && pastDeadline())) return;
+      if (!mine(c) || interrupted() || (mayCut && pastDeadline())) return;
       ChunkOut& o = outs[c];
       uint64_t first = base + c * chunk, last = std::min(base + nPaths, first + chunk);
       PhotonPathOutput path;
@@ -280,6 +337,15 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       }
       o.traced = true;
     });
+    bool anyInterrupted = interrupted();
+    if (ex) {  // every member gets every chunk, and all merge them alike
+      std::vector<std::string> bytes(nChunks);
+      for (uint64_t c = 0; c < nChunks; ++c)
+        if (mine(c)) bytes[c] = toBytes(outs[c]);
+      anyInterrupted = ex->allGather(bytes, anyInterrupted);
+      for (uint64_t c = 0; c < nChunks; ++c)
+        if (!mine(c)) outs[c] = fromBytes(bytes[c]);
+    }
     // Merge in path order: a map takes whole paths until it holds its count. At the
     // deadline, the paths end before the first chunk that was skipped.
     next = base + nPaths;
@@ -287,7 +353,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       uint64_t first = base + c * chunk;
       if (!outs[c].traced) {
         next = first;
-        result.cut = !interrupted() && !allDone();
+        result.cut = !anyInterrupted && !allDone();
         break;
       }
       for (int m = 0; m < kMapKinds; ++m) {
@@ -313,7 +379,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       result.guardHits += outs[c].guardHits;
       outs[c] = ChunkOut();
     }
-    if (interrupted()) {
+    if (anyInterrupted) {
       result.interrupted = true;
       break;
     }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "photons/photon_beam.h"
+#include "photons/photon_exchange.h"
 #include "photons/photon_map.h"
 #include "scene/scene.h"
 
@@ -41,6 +42,8 @@ struct PhotonTracerSettings {
   // its first round) and keeps whole paths, divided by the number traced: the maps are
   // complete for that many paths, only smaller than asked.
   std::optional<std::chrono::steady_clock::time_point> deadline;
+  // Members tracing these paths together (photon_exchange.h); none: this process alone.
+  PhotonExchange* exchange = nullptr;
 };
 
 struct PhotonTracingResult {

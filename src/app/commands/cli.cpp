@@ -60,6 +60,9 @@ CommandLine::Impl::Impl() {
                      "settings; it goes on checkpointing there unless --checkpoint says where)");
   render->add_option("--preview", r.preview,
                      "an image (.png .exr ...) rewritten at every checkpoint");
+  render->add_flag("--mpi-photons", r.mpiPhotons,
+                   "under MPI, the ranks trace each pass's photons together and split its "
+                   "pixels (for passes of very many photons) instead of rendering a pass each");
   render->add_option("--passes", r.passes,
                      "render only the passes FIRST to FIRST+COUNT-1 (FIRST:COUNT), with the "
                      "seeds and radii of a whole render's; merge the parts with haze merge");

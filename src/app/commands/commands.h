@@ -29,6 +29,7 @@ struct RenderArgs {
   std::string resume;            // continue the render of this checkpoint
   std::string preview;           // an image rewritten at every checkpoint
   std::string passes;            // FIRST:COUNT (empty: from 0, as spp or --time ask)
+  bool mpiPhotons = false;       // MPI ranks trace each pass's photons together
 };
 
 struct MergeArgs {

@@ -1,8 +1,13 @@
 #include "app/commands/mpi_group.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #ifdef HAZE_HAVE_MPI
 #include <mpi.h>
@@ -27,7 +32,7 @@ void addInt128(void* in, void* inout, int* len, MPI_Datatype*) {
   }
 }
 
-class MpiGroup : public PassGroup {
+class MpiGroup : public PassGroup, public PhotonExchange {
  public:
   MpiGroup() {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
@@ -66,6 +71,38 @@ class MpiGroup : public PassGroup {
       MPI_Reduce(part.sum.data() + at, out.sum.data() + at, n, int128_, add_, 0, MPI_COMM_WORLD);
     }
     return out;
+  }
+  PhotonExchange* photonExchange() override { return this; }
+  bool allGather(std::vector<std::string>& chunks, bool interrupted) override {
+    int flag = interrupted ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &flag, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    // Every chunk's length (each member knows its own), then every member's bytes.
+    std::vector<uint64_t> lengths(chunks.size());
+    for (size_t c = 0; c < chunks.size(); ++c) lengths[c] = chunks[c].size();
+    MPI_Allreduce(MPI_IN_PLACE, lengths.data(), int(lengths.size()), MPI_UINT64_T, MPI_SUM,
+                  MPI_COMM_WORLD);
+    std::vector<int> counts(size_t(size_), 0), offsets(size_t(size_), 0);
+    uint64_t total = 0;
+    for (size_t c = 0; c < chunks.size(); ++c) {
+      counts[c % size_t(size_)] += int(lengths[c]);
+      total += lengths[c];
+    }
+    if (total > uint64_t(INT32_MAX))
+      throw std::runtime_error("MPI photon exchange: a round of more than 2 GiB of photons");
+    for (int r = 1; r < size_; ++r)
+      offsets[size_t(r)] = offsets[size_t(r) - 1] + counts[size_t(r) - 1];
+    std::string mine;
+    for (size_t c = size_t(rank_); c < chunks.size(); c += size_t(size_)) mine += chunks[c];
+    std::string all(total, '\0');
+    MPI_Allgatherv(mine.data(), int(mine.size()), MPI_BYTE, all.data(), counts.data(),
+                   offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
+    std::vector<size_t> at(offsets.begin(), offsets.end());
+    for (size_t c = 0; c < chunks.size(); ++c) {
+      size_t r = c % size_t(size_);
+      chunks[c] = all.substr(at[r], lengths[c]);
+      at[r] += lengths[c];
+    }
+    return flag != 0;
   }
 
  private:

@@ -186,6 +186,7 @@ int runRender(const RenderArgs& argsIn) {
   opt.interrupt = &gInterrupt;
   opt.progress = !args.quiet;
   opt.group = group;
+  opt.sharePhotons = args.mpiPhotons;
   if (!args.passes.empty()) {
     const PassRange r = parsePassesOption(args.passes);
     opt.firstPass = r.first;

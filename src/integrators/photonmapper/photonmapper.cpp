@@ -82,6 +82,7 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   s.seed = mixSeed(seed, uint64_t(pass), 0x7061737350ULL);
   if (scene.media.empty()) s.wanted[kVolumeMap] = 0;
   s.interrupt = interrupt_;
+  s.exchange = exchange_;
   if (deadline_ && pass == 0) {
     // Later passes start only when they are expected to fit. The first one's tracing may
     // take half the time left: the maps' build (about half as long as the
