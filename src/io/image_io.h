@@ -14,8 +14,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<Color> pixels;  // row-major, top row first
   ToneMap toneMap;            // how 8-bit files are written (render() sets an ldrfilm's)
-  // Written into .exr and .png files as string attributes "haze:NAME" (not into .pfm or
-  // .hdr), and read back from them: what was rendered (haze merge reads them).
+  // Written as string attributes "haze:NAME" through OpenImageIO (kept by .exr files;
+  // .pfm files, which haze writes itself, have none), and read back: what was rendered
+  // (haze merge reads them).
   std::vector<std::pair<std::string, std::string>> attributes;
   Color& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
   const Color& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
