@@ -153,8 +153,9 @@ int runRender(const RenderArgs& argsIn) {
   // available memory less a margin).
   const uint64_t memLimit = memoryLimitBytes();
   const uint64_t pixels = uint64_t(scene->camera->width()) * uint64_t(scene->camera->height());
-  // Two double sums (image, round), the float image and the output file's buffer.
-  const uint64_t filmBytes = pixels * (2 * 24 + 12 + 16);
+  // The exact sums of the image and of the round (16 bytes a channel; with MPI ranks a
+  // third, the step's), the float image and the output file's buffer.
+  const uint64_t filmBytes = pixels * ((group ? 3 : 2) * 48 + 12 + 16);
   const uint64_t sceneBytes = residentBytes();
   const uint64_t threadBytes = uint64_t(threads) * (8ull << 20);
   const uint64_t integratorBytes = integrator->memoryEstimate(*scene);
