@@ -116,8 +116,7 @@ Fingerprint renderFingerprint(const Scene& scene, const Integrator& integrator,
   for (const auto& [k, v] : integrator.parameters()) add("integrator " + k, v);
   add("film", fmt::format("{}x{}", scene.camera->width(), scene.camera->height()));
   add("seed", fmt::format("{}", opt.seed));
-  const int asked = opt.spp > 0 ? opt.spp : scene.sampleCount;
-  add("samples per pass", fmt::format("{}", std::max(1, integrator.samplesPerPass(scene, asked))));
+  add("samples per pass", fmt::format("{}", samplesPerPass(scene, integrator, opt)));
   add("first pass", fmt::format("{}", opt.firstPass));
   return fp;
 }
@@ -176,6 +175,13 @@ void writeCheckpoint(const std::string& path, const Fingerprint& fingerprint, in
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+bool isCheckpointFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in && std::memcmp(magic, kMagic, 8) == 0;
 }
 
 Checkpoint readCheckpoint(const std::string& path) {

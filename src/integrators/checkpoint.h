@@ -44,6 +44,8 @@ struct Checkpoint {
 
 void writeCheckpoint(const std::string& path, const Fingerprint& fingerprint, int width, int height,
                      const RenderState& state);
+// Whether the file starts as a checkpoint does (it may still be damaged).
+bool isCheckpointFile(const std::string& path);
 // Throws InputError ("PATH: what is wrong") for a file that is not a checkpoint, is
 // truncated or corrupt.
 Checkpoint readCheckpoint(const std::string& path);

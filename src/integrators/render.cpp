@@ -30,10 +30,13 @@ std::string duration(double s) {
 }
 }  // namespace
 
+int samplesPerPass(const Scene& scene, const Integrator& integrator, const RenderOptions& opt) {
+  return std::max(1, integrator.samplesPerPass(scene, opt.spp > 0 ? opt.spp : scene.sampleCount));
+}
+
 int64_t plannedPasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt) {
   if (opt.passCount >= 0) return opt.passCount;
-  const int askedSpp = opt.spp > 0 ? opt.spp : scene.sampleCount;
-  const int perPass = std::max(1, integrator.samplesPerPass(scene, askedSpp));
+  const int perPass = samplesPerPass(scene, integrator, opt);
   const int64_t targetSpp = opt.spp > 0 ? opt.spp : (opt.timeLimit >= 0 ? -1 : scene.sampleCount);
   return targetSpp > 0 ? std::max<int64_t>(1, (targetSpp + perPass - 1) / perPass) : -1;
 }
@@ -63,8 +66,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   const Camera& cam = *scene.camera;
   const int w = cam.width(), h = cam.height();
   bool timed = opt.timeLimit >= 0;
-  const int askedSpp = opt.spp > 0 ? opt.spp : scene.sampleCount;
-  const int perPass = std::max(1, integrator.samplesPerPass(scene, askedSpp));
+  const int perPass = samplesPerPass(scene, integrator, opt);
   const int64_t targetSpp = opt.passCount >= 0 ? opt.passCount * perPass
                             : opt.spp > 0      ? opt.spp
                                                : (timed ? -1 : scene.sampleCount);
@@ -151,8 +153,20 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
   double lastCheckpoint = 0;
   double agreedT = 0;  // with a group: the slowest member's time after the last step
   int64_t steps = 0, sessionSamples = 0;
-  auto checkpointDue = [&](double t) {
-    return opt.checkpoint && opt.checkpointEvery >= 0 && t - lastCheckpoint >= opt.checkpointEvery;
+  // Hands the whole render's state to opt.checkpoint when the interval has passed (with a
+  // group, every member calls it: the state is reduced onto member 0).
+  auto maybeCheckpoint = [&](double t) {
+    if (!opt.checkpoint || opt.checkpointEvery < 0 || t - lastCheckpoint < opt.checkpointEvery)
+      return;
+    st.seconds = before + t;
+    st.nonFinite = nonFinite.load();
+    if (!opt.group) {
+      opt.checkpoint(st);
+    } else {
+      RenderState whole = opt.group->reduce(st);
+      if (me == 0) opt.checkpoint(whole);
+    }
+    lastCheckpoint = t;
   };
   while (st.nextPass < endPass && !stats.interrupted) {
     if (timed && budget <= 0) break;
@@ -209,12 +223,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
       if (members == 1) {
         st.nextSample = round;
         if (round == perPass) ++st.nextPass, st.nextSample = 0;
-        if (checkpointDue(t)) {
-          st.seconds = before + t;
-          st.nonFinite = nonFinite.load();
-          opt.checkpoint(st);
-          lastCheckpoint = t;
-        }
+        maybeCheckpoint(t);
       }
       // Projected from the first two seconds, past the start-up's slow samples.
       if (!warned && targetSpp > 0 && t >= kProjectAfterSeconds) {
@@ -266,13 +275,7 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
     }
     st.nextPass = std::min(endPass, st.nextPass + (share ? 1 : members));
     st.nextSample = 0;
-    if (checkpointDue(t)) {
-      st.seconds = before + t;
-      st.nonFinite = nonFinite.load();
-      RenderState whole = opt.group->reduce(st);
-      if (me == 0) opt.checkpoint(whole);
-      lastCheckpoint = t;
-    }
+    maybeCheckpoint(t);
   }
   if (tty) std::fprintf(stderr, "\n");
   double t = elapsed();

@@ -85,6 +85,8 @@ Image render(const Scene& scene, Integrator& integrator, const RenderOptions& op
 Image imageOf(int width, int height, const RenderState& state);
 Image imageOf(const Scene& scene, const RenderState& state);
 
+// The samples per pixel one pass of a render of these options takes (at least 1).
+int samplesPerPass(const Scene& scene, const Integrator& integrator, const RenderOptions& opt);
 // The number of passes a render of these options runs (-1: until the time runs out).
 int64_t plannedPasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt);
 

@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <optional>
 
 #include "app/commands/commands.h"
@@ -18,13 +16,6 @@
 
 namespace haze {
 namespace {
-bool isCheckpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, 8);
-  return in && std::memcmp(magic, "HAZECKP1", 8) == 0;
-}
-
 // The passes a part holds, a partial last pass counting as one.
 struct Part {
   std::string path;
@@ -74,9 +65,9 @@ std::vector<PassRange> rangesOf(int64_t first, const RenderState& s) {
 
 int runMerge(const MergeArgs& args) {
   for (const auto& o : args.outputs) checkOutputPath(o);
-  const bool exact = isCheckpoint(args.inputs.front());
+  const bool exact = isCheckpointFile(args.inputs.front());
   for (const auto& in : args.inputs)
-    if (isCheckpoint(in) != exact)
+    if (isCheckpointFile(in) != exact)
       throw InputError(SourceLoc{in, 0},
                        fmt::format("is {} but '{}' is {}: give parts of one kind",
                                    exact ? "an image" : "a checkpoint", args.inputs.front(),
@@ -95,7 +86,7 @@ int runMerge(const MergeArgs& args) {
       Checkpoint c = readCheckpoint(in);
       Part p{in, c.fingerprint, {}, c.state.samples};
       const std::string& first = value(c.fingerprint, "first pass", in);
-      p.ranges = rangesOf(std::stoll(first), c.state);
+      p.ranges = rangesOf(parseMetadataCount(first, "first pass", in), c.state);
       if (parts.empty()) {
         merged = std::move(c.state);
         merged.nextPass = merged.nextSample = 0;
@@ -121,8 +112,9 @@ int runMerge(const MergeArgs& args) {
       p.fp.items = img.attributes;
       p.ranges = parsePassList(value(p.fp, "passes", in), in);
       if (const std::string* partial = p.fp.find("partial pass"))
-        p.ranges.push_back({std::stoll(partial->substr(0, partial->find(':'))), 1});
-      p.samples = std::stoll(value(p.fp, "samples", in));
+        p.ranges.push_back(
+            {parseMetadataCount(partial->substr(0, partial->find(':')), "partial pass", in), 1});
+      p.samples = parseMetadataCount(value(p.fp, "samples", in), "samples", in);
       if (parts.empty()) {
         out.width = img.width;
         out.height = img.height;

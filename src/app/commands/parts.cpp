@@ -46,6 +46,15 @@ std::vector<PassRange> parsePassList(const std::string& text, const std::string&
   return out;
 }
 
+int64_t parseMetadataCount(const std::string& text, const std::string& key,
+                           const std::string& where) {
+  int64_t v = 0;
+  if (!parseInt(text, v) || v < 0)
+    throw InputError(SourceLoc{where, 0},
+                     fmt::format("bad '{}' value '{}' in its haze metadata", key, text));
+  return v;
+}
+
 std::string formatPassList(std::vector<PassRange> ranges) {
   std::sort(ranges.begin(), ranges.end(),
             [](const PassRange& a, const PassRange& b) { return a.first < b.first; });

@@ -19,6 +19,9 @@ struct PassRange {
 PassRange parsePassesOption(const std::string& text);
 // "FIRST:COUNT,..." from `where` (a file, for the message); throws InputError.
 std::vector<PassRange> parsePassList(const std::string& text, const std::string& where);
+// A count >= 0 from the metadata item `key` of `where`; throws InputError.
+int64_t parseMetadataCount(const std::string& text, const std::string& key,
+                           const std::string& where);
 // Sorted, with touching ranges joined; "" for none.
 std::string formatPassList(std::vector<PassRange> ranges);
 
