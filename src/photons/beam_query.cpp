@@ -5,12 +5,17 @@
 // x(t) on the ray and y(v) on the beam lie less than r apart with v in [v0, v1) and t in
 // [tMin, tMax): x(t) is then inside the piece's segment widened by r in every axis, so the
 // ray segment meets that box and every box above it. The boxes are widened by a few ulps
-// more against rounding.
+// more against rounding, and quantised outwards.
 //
 // Pieces: a beam of length l is cut at float(j) * L, j = 1, 2, ..., so every v in
 // [0, l) falls in exactly one piece, and each piece's test uses the beam's own origin and
 // direction: the hits are the all-pairs loop's, bit for bit. The tree is the same for any
 // thread count.
+//
+// Memory (issue 16's budget): a node is 16 bytes (its box in 16 bits an axis), a piece is
+// a 4-byte reference (the beam and the piece's number; its ends are computed again at
+// query time), and a beam adds its decoded direction (12 bytes: decoding the octahedral
+// one in every test slowed the queries). Whole beams: about 27 bytes a beam.
 #include "photons/beam_query.h"
 
 #include <tbb/parallel_invoke.h>
@@ -18,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace haze {
 
@@ -135,17 +141,32 @@ class BruteForceBeamQuery final : public BeamQuery {
   float r2_ = 0;
 };
 
-struct Piece {
-  uint32_t beam;
-  float v0, v1;
-};
+// A beam's pieces: of length L, or longer where the beam would need more than
+// kMaxPieces of them (whole beams: one piece); piece j covers [j step, min(l, (j + 1)
+// step)). Build and query cut with this one function, so the pieces tile [0, l) the same
+// way in both.
+constexpr uint32_t kPieceBits = 5, kMaxPieces = 1u << kPieceBits;
 
+inline float pieceStep(float l, float L) {
+  return L < kInfinity ? std::max(L, l * (1.0f / (float(kMaxPieces) - 0.5f))) : l;
+}
+inline void pieceBounds(float l, float step, uint32_t j, float& v0, float& v1) {
+  v0 = float(j) * step;
+  v1 = std::min(l, float(j + 1) * step);
+}
+
+// 16 bytes: the box quantised to 16 bits an axis within the tree's bounds (rounded
+// outwards, and one step more against the rounding of the dequantised planes), and
+// either the second child's index (the first follows the node) or a leaf's first piece
+// and count.
 struct Node {
-  float lo[3], hi[3];
-  uint32_t index;  // interior: the second child (the first follows the node); leaf: first piece
-  uint32_t count;  // 0: interior; else the leaf's pieces
+  uint16_t lo[3], hi[3];
+  uint32_t word;  // leaf: count << kIndexBits | first piece; interior: second child
+  static constexpr uint32_t kIndexBits = 28;
+  uint32_t count() const { return word >> kIndexBits; }
+  uint32_t index() const { return word & ((1u << kIndexBits) - 1); }
 };
-static_assert(sizeof(Node) == 32);
+static_assert(sizeof(Node) == 16);
 
 constexpr int kBins = 16;
 constexpr uint32_t kLeafMax = 4;
@@ -166,48 +187,70 @@ struct Box {
   }
 };
 
+// A piece's reference: the beam's index above the piece's number.
+uint32_t pieceRef(uint32_t beam, uint32_t j) { return beam << kPieceBits | j; }
+
 class BvhBeamQuery final : public BeamQuery {
  public:
   BvhBeamQuery(float pieceLength, int blur) : pieceLength_(pieceLength), blur_(blur) {}
 
   void build(const std::vector<PhotonBeam>& beams, float radius) override {
-    lines_ = decodeLines(beams);
+    beams_ = &beams;
+    dirs_.resize(beams.size());
+    for (size_t i = 0; i < beams.size(); ++i) dirs_[i] = beams[i].dir();
     r2_ = radius * radius;
-    pieces_.clear();
+    refs_.clear();
     nodes_.clear();
+    if (beams.size() >= (size_t(1) << (32 - kPieceBits)))
+      throw std::length_error("too many photon beams for one query structure: " +
+                              std::to_string(beams.size()));
     for (size_t i = 0; i < beams.size(); ++i) {
       const float l = beams[i].length;
       if (!(l > 0)) continue;
-      uint32_t n = pieceLength_ < kInfinity ? uint32_t(std::ceil(l / pieceLength_)) : 1;
-      n = std::max<uint32_t>(n, 1);
-      for (uint32_t j = 0; j < n; ++j) {
-        float v0 = j == 0 ? 0.0f : float(j) * pieceLength_;
-        float v1 = j + 1 == n ? l : float(j + 1) * pieceLength_;
-        if (v1 > v0) pieces_.push_back({uint32_t(i), v0, v1});
+      const float step = pieceStep(l, pieceLength_);
+      for (uint32_t j = 0; j < kMaxPieces; ++j) {
+        float v0, v1;
+        pieceBounds(l, step, j, v0, v1);
+        if (!(v0 < l)) break;
+        if (v1 > v0) refs_.push_back(pieceRef(uint32_t(i), j));
       }
     }
-    if (pieces_.empty()) return;
+    if (refs_.empty()) return;
+    if (refs_.size() >= (size_t(1) << Node::kIndexBits))
+      throw std::length_error("too many photon-beam pieces for one query structure: " +
+                              std::to_string(refs_.size()));
     // Each piece's box: its segment widened by the radius and a relative margin.
-    boxes_.resize(pieces_.size());
-    centers_.resize(pieces_.size());
-    for (size_t k = 0; k < pieces_.size(); ++k) {
-      const Line& L = lines_[pieces_[k].beam];
+    boxes_.resize(refs_.size());
+    centers_.resize(refs_.size());
+    Box all;
+    for (size_t k = 0; k < refs_.size(); ++k) {
+      const PhotonBeam& pb = beams[refs_[k] >> kPieceBits];
+      const Vec3 d = dirs_[refs_[k] >> kPieceBits];
+      float v0, v1;
+      pieceBounds(pb.length, pieceStep(pb.length, pieceLength_), refs_[k] & (kMaxPieces - 1), v0,
+                  v1);
       Box b;
-      b.grow(L.o + L.d * pieces_[k].v0);
-      b.grow(L.o + L.d * pieces_[k].v1);
+      b.grow(pb.o + d * v0);
+      b.grow(pb.o + d * v1);
       Vec3 scale = vmax(vabs(b.lo), vabs(b.hi));
       Vec3 pad = Vec3(radius) + scale * 1e-5f;
       b.lo = b.lo - pad;
       b.hi = b.hi + pad;
       boxes_[k] = b;
       centers_[k] = b.lo + b.hi;
+      all.grow(b);
     }
-    order_.resize(pieces_.size());
+    origin_ = all.lo;
+    for (int a = 0; a < 3; ++a) {
+      step_[a] = std::max((all.hi[a] - all.lo[a]) / 65535.0f, 1e-30f);
+      invStep_[a] = 1.0f / step_[a];
+    }
+    order_.resize(refs_.size());
     for (uint32_t k = 0; k < order_.size(); ++k) order_[k] = k;
-    nodes_ = buildSubtree(0, uint32_t(pieces_.size()));
-    std::vector<Piece> sorted(pieces_.size());
-    for (size_t k = 0; k < order_.size(); ++k) sorted[k] = pieces_[order_[k]];
-    pieces_ = std::move(sorted);
+    nodes_ = buildSubtree(0, uint32_t(refs_.size()));
+    std::vector<uint32_t> sorted(refs_.size());
+    for (size_t k = 0; k < order_.size(); ++k) sorted[k] = refs_[order_[k]];
+    refs_ = std::move(sorted);
     boxes_ = {};
     centers_ = {};
     order_ = {};
@@ -217,6 +260,7 @@ class BvhBeamQuery final : public BeamQuery {
     out.clear();
     if (nodes_.empty()) return;
     const Vec3 inv(1.0f / ray.d.x, 1.0f / ray.d.y, 1.0f / ray.d.z);
+    const std::vector<PhotonBeam>& beams = *beams_;
     uint32_t stack[64];
     int sp = 0;
     uint32_t n = 0;
@@ -224,16 +268,20 @@ class BvhBeamQuery final : public BeamQuery {
     for (;;) {
       const Node& node = nodes_[n];
       if (hitsBox(node, ray.o, inv, tMin, tMax)) {
-        if (node.count == 0) {
-          stack[sp++] = node.index;
+        const uint32_t count = node.count();
+        if (count == 0) {
+          stack[sp++] = node.index();
           ++n;
           continue;
         }
-        for (uint32_t k = node.index; k < node.index + node.count; ++k) {
-          const Piece& p = pieces_[k];
-          const Line& L = lines_[p.beam];
-          if (beamTest(blur_, ray.o, ray.d, tMin, tMax, L.o, L.d, p.v0, p.v1, r2_, h)) {
-            h.beam = p.beam;
+        for (uint32_t k = node.index(); k < node.index() + count; ++k) {
+          const uint32_t i = refs_[k] >> kPieceBits;
+          const PhotonBeam& b = beams[i];
+          float v0, v1;
+          pieceBounds(b.length, pieceStep(b.length, pieceLength_), refs_[k] & (kMaxPieces - 1), v0,
+                      v1);
+          if (beamTest(blur_, ray.o, ray.d, tMin, tMax, b.o, dirs_[i], v0, v1, r2_, h)) {
+            h.beam = i;
             out.push_back(h);
           }
         }
@@ -244,22 +292,34 @@ class BvhBeamQuery final : public BeamQuery {
   }
 
   size_t bytes() const override {
-    return nodes_.size() * sizeof(Node) + pieces_.size() * sizeof(Piece) +
-           lines_.size() * sizeof(Line);
+    return nodes_.size() * sizeof(Node) + refs_.size() * sizeof(uint32_t) +
+           dirs_.size() * sizeof(Vec3);
   }
   std::string name() const override { return "bvh"; }
 
  private:
-  static bool hitsBox(const Node& b, const Vec3& o, const Vec3& inv, float tMin, float tMax) {
+  bool hitsBox(const Node& b, const Vec3& o, const Vec3& inv, float tMin, float tMax) const {
     float t0 = tMin, t1 = tMax;
     for (int a = 0; a < 3; ++a) {
-      float ta = (b.lo[a] - o[a]) * inv[a], tb = (b.hi[a] - o[a]) * inv[a];
+      const float lo = origin_[a] + float(b.lo[a]) * step_[a];
+      const float hi = origin_[a] + float(b.hi[a]) * step_[a];
+      float ta = (lo - o[a]) * inv[a], tb = (hi - o[a]) * inv[a];
       if (ta > tb) std::swap(ta, tb);
       // (NaN from 0 * inf, a ray in a slab's plane, keeps the interval: conservative.)
       t0 = ta > t0 ? ta : t0;
       t1 = tb < t1 ? tb : t1;
     }
     return t0 <= t1;
+  }
+
+  // The node's box in 16 bits an axis, never smaller than b.
+  void quantise(const Box& b, Node& node) const {
+    for (int a = 0; a < 3; ++a) {
+      const float lo = std::floor((b.lo[a] - origin_[a]) * invStep_[a]) - 1.0f;
+      const float hi = std::ceil((b.hi[a] - origin_[a]) * invStep_[a]) + 1.0f;
+      node.lo[a] = uint16_t(std::clamp(lo, 0.0f, 65535.0f));
+      node.hi[a] = uint16_t(std::clamp(hi, 0.0f, 65535.0f));
+    }
   }
 
   // The subtree over order_[begin, end), its root first and its node indices relative
@@ -273,11 +333,9 @@ class BvhBeamQuery final : public BeamQuery {
       bounds.grow(boxes_[order_[k]]);
       cb.grow(centers_[order_[k]]);
     }
-    Node& root = out[0];
-    for (int a = 0; a < 3; ++a) root.lo[a] = bounds.lo[a], root.hi[a] = bounds.hi[a];
+    quantise(bounds, out[0]);
     const uint32_t n = end - begin;
-    root.index = begin;
-    root.count = n;
+    out[0].word = n << Node::kIndexBits | begin;
     if (n <= kLeafMax) return out;
     const uint32_t mid = split(begin, end, cb);
     std::vector<Node> left, right;
@@ -286,15 +344,14 @@ class BvhBeamQuery final : public BeamQuery {
                            [&] { right = buildSubtree(mid, end); });
     else
       left = buildSubtree(begin, mid), right = buildSubtree(mid, end);
-    out[0].count = 0;
-    out[0].index = uint32_t(1 + left.size());
+    out[0].word = uint32_t(1 + left.size());
     out.reserve(1 + left.size() + right.size());
     for (Node nd : left) {
-      if (nd.count == 0) nd.index += 1;
+      if (nd.count() == 0) nd.word += 1;
       out.push_back(nd);
     }
     for (Node nd : right) {
-      if (nd.count == 0) nd.index += uint32_t(1 + left.size());
+      if (nd.count() == 0) nd.word += uint32_t(1 + left.size());
       out.push_back(nd);
     }
     return out;
@@ -345,9 +402,12 @@ class BvhBeamQuery final : public BeamQuery {
 
   float pieceLength_;
   int blur_;
-  std::vector<Line> lines_;
-  std::vector<Piece> pieces_;
+  const std::vector<PhotonBeam>* beams_ = nullptr;
+  std::vector<Vec3> dirs_;      // the beams' directions, decoded
+  std::vector<uint32_t> refs_;  // the pieces, in leaf order (pieceRef)
   std::vector<Node> nodes_;
+  Vec3 origin_;                           // the tree's bounds' low corner,
+  float step_[3] = {}, invStep_[3] = {};  // and its quantisation step an axis
   float r2_ = 0;
   // Build scratch.
   std::vector<Box> boxes_;

@@ -26,6 +26,7 @@ struct PhotonMapperSettings {
   float radiusScale = 1;
   uint64_t beamPhotons = 25000;
   float beamRadius = 0.01f;
+  int beamPieces = 8;
   std::string volumeKernel = "constant";
   float alpha = 0.5f;
   std::string beamQuery = "bvh";

@@ -36,12 +36,13 @@ class PhotonBeamsEstimator final : public VolumeEstimator {
     }
     radius_ = settings_.beamRadius * pass.sceneRadius * scale_;
     // Pieces of 16 radii keep the boxes of long beams tight (2 to 4.5 times faster
-    // queries than whole beams, bench/photon_beam_bench.cpp), but no more than 8 pieces per beam
-    // on average, which bounds the structure's memory.
+    // queries than whole beams, bench/photon_beam_bench.cpp), but no more than
+    // beamPieces per beam on average, which bounds the structure's memory.
     double total = 0;
     for (const PhotonBeam& b : beams_->beams) total += b.length;
-    const float piece = std::max(
-        16.0f * radius_, float(total / (8.0 * double(std::max<size_t>(beams_->size(), 1)))));
+    const double most = double(settings_.beamPieces) * double(std::max<size_t>(beams_->size(), 1));
+    const float piece =
+        settings_.beamPieces == 1 ? kInfinity : std::max(16.0f * radius_, float(total / most));
     query_ = makeBvhBeamQuery(piece, blur_);
     query_->build(beams_->beams, radius_);
     buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -60,10 +61,10 @@ class PhotonBeamsEstimator final : public VolumeEstimator {
     return double(sizeof(PhotonBeam) + 2) + double(query_->bytes()) / double(beams_->size());
   }
   // Beams per photon path vary with the scene; 4 flights per path are allowed, each a
-  // beam (34 bytes) and its query structure (8 pieces of 12 bytes and a node of 32 per 2
-  // pieces on average at most, and the decoded line of 24).
+  // beam (34 bytes) and its query structure (its decoded direction, 12 bytes, and
+  // beamPieces pieces of a 4-byte reference and 16-byte nodes for every 2 pieces at most).
   uint64_t memoryEstimate(uint64_t paths) const override {
-    return paths * 4 * (34 + 8 * (12 + 16) + 24);
+    return paths * 4 * (34 + 12 + uint64_t(settings_.beamPieces) * (4 + 8));
   }
   void statistics(std::vector<std::pair<std::string, double>>& out) const override {
     out.emplace_back("beams", beams_ ? double(beams_->size()) : 0.0);
