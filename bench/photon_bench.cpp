@@ -22,16 +22,21 @@ const Scene& smokyCornell() {
   return *s;
 }
 
-// 250k global and 250k volume photons on the default scene, traced and built.
+// 250k global and 250k volume photons on the default scene, traced and built, on
+// state.range(0) threads; rays/s counts the closest-hit rays of the tracing alone
+// (against bench/scene_bench.cpp's BM_EmbreeClosestHit on the same scene: issue 19).
 void BM_PhotonTracing(benchmark::State& state) {
   const Scene& scene = smokyCornell();
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
   PhotonTracerSettings settings;
   settings.wanted = {250000, 0, 250000};
-  double paths = 0, stored = 0, bytes = 0, traceS = 0, buildS = 0;
+  double paths = 0, stored = 0, bytes = 0, traceS = 0, buildS = 0, rays = 0;
   uint64_t seed = 0;
   for (auto _ : state) {
     settings.seed = seed++;
+    const uint64_t rays0 = scene.accel.raysTraced();
     PhotonTracingResult r = tracePhotons(scene, settings);
+    rays += double(scene.accel.raysTraced() - rays0);
     paths += double(r.emittedPaths);
     for (const PhotonMap& m : r.maps) {
       stored += double(m.size());
@@ -46,8 +51,14 @@ void BM_PhotonTracing(benchmark::State& state) {
   state.counters["bytes/photon"] = stored > 0 ? bytes / stored : 0.0;
   state.counters["trace_s"] = benchmark::Counter(traceS, benchmark::Counter::kAvgIterations);
   state.counters["build_s"] = benchmark::Counter(buildS, benchmark::Counter::kAvgIterations);
+  state.counters["rays/s"] = traceS > 0 ? rays / traceS : 0.0;
 }
-BENCHMARK(BM_PhotonTracing)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PhotonTracing)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // n photons uniform in the unit cube (the same ones for every benchmark).
 const std::vector<Photon>& uniformPhotons(size_t n) {

@@ -1,5 +1,5 @@
-// Micro-benchmarks on the default scene: Embree closest-hit rays per second and volpath
-// camera samples per second (single thread, so figures compare across machines).
+// Micro-benchmarks on the default scene: Embree closest-hit rays per second (one thread
+// and two) and volpath camera samples per second (one thread).
 #include <benchmark/benchmark.h>
 
 #include "core/rng.h"
@@ -18,7 +18,7 @@ const Scene& defaultScene() {
 // Random rays from points inside the box in uniform directions.
 void BM_EmbreeClosestHit(benchmark::State& state) {
   const Scene& s = defaultScene();
-  Rng rng(1);
+  Rng rng(1 + uint64_t(state.thread_index()));
   Vec3 lo = s.bounds.lo, ext = s.bounds.hi - s.bounds.lo;
   uint64_t hits = 0;
   for (auto _ : state) {
@@ -32,7 +32,8 @@ void BM_EmbreeClosestHit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["hit_fraction"] = double(hits) / double(state.iterations());
 }
-BENCHMARK(BM_EmbreeClosestHit);
+// One thread, and 2 (the rate summed over both): the raw rate photon tracing compares with.
+BENCHMARK(BM_EmbreeClosestHit)->Threads(1)->Threads(2)->UseRealTime();
 
 void BM_VolpathCameraSample(benchmark::State& state) {
   const Scene& s = defaultScene();

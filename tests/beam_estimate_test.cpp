@@ -19,6 +19,7 @@ namespace {
 
 struct Beams {
   PhotonMap map;
+  std::vector<DiscPhoton> packed;  // the map's photons as the estimate keeps them
   std::vector<float> radii;
   std::unique_ptr<DiscQuery> query;
 };
@@ -27,6 +28,7 @@ Beams makeBeams(std::vector<Photon> photons, std::vector<float> radii, bool bvh)
   Beams b;
   b.map = PhotonMap(std::move(photons));
   b.map.build();
+  b.packed = packDiscPhotons(b.map, 1);
   b.radii = std::move(radii);
   std::vector<Vec3> centers;
   for (const Photon& p : b.map.photons()) centers.push_back(p.p);
@@ -53,7 +55,7 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       Vec3 o(float(-r + (i + 0.5) * h), float(-r + (j + 0.5) * h), -1.0f);
-      Color L = beamRadianceEstimate(b.map, b.radii, *b.query, {o, Vec3(0, 0, 1)}, 2.0f, clear,
+      Color L = beamRadianceEstimate(b.packed, *b.query, {o, Vec3(0, 0, 1)}, 2.0f, clear,
                                      GetParam(), scratch, rng);
       sum += L.g * h * h;
     }
@@ -126,8 +128,8 @@ TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
   for (int i = 0; i < rays; ++i) {
     Vec3 o(0.25f + 0.5f * rng.next1D(), 0.25f + 0.5f * rng.next1D(), 0.25f);
     Vec3 d = normalize(Vec3(0.2f * (rng.next1D() - 0.5f), 0.2f * (rng.next1D() - 0.5f), 1.0f));
-    double beam = beamRadianceEstimate(b.map, b.radii, *b.query, {o, d}, len, clear,
-                                       BeamKernel::Constant, scratch, rng)
+    double beam = beamRadianceEstimate(b.packed, *b.query, {o, d}, len, clear, BeamKernel::Constant,
+                                       scratch, rng)
                       .g;
     const float dt = 0.02f;
     double march = 0;

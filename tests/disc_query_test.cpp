@@ -193,6 +193,7 @@ void checkQuery(const DiscQuery& q, const Photons& p, const Ray& ray, Segment s,
       const DiscHit& h = out[size_t(seen[i] - 1)];
       EXPECT_NEAR(h.t, t, 1e-4 * std::max(std::abs(t), 1.0)) << what << ": photon " << i;
       EXPECT_NEAR(h.d2, d2, 1e-4 * std::max(d2, 0.01 * r2)) << what << ": photon " << i;
+      EXPECT_EQ(h.r2, p.radii[i] * p.radii[i]) << what << ": photon " << i;
     }
   }
 }

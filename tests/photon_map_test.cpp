@@ -509,3 +509,34 @@ TEST(PhotonRecord, LayoutAndFields) {
 
 }  // namespace
 }  // namespace haze
+
+namespace haze {
+namespace {
+
+TEST(PackedPower, DitheredRoundingIsUnbiasedAndClose) {
+  // Over dither values u uniform in [0, 1) the decoded mean is the input to float
+  // precision, also in a channel far below the largest; each decode is within 1/127 of
+  // the largest channel; tiny, zero, negative and NaN powers decode as black.
+  const Color cases[] = {Color(1.0f), Color(1e-5f, 3e-6f, 7e-8f), Color(0.3f, 0.31f, 0.299f),
+                         Color(123.4f, 0.0f, 5.6f), Color(255.5f / 256.0f)};
+  for (const Color& c : cases) {
+    const float mx = std::max({c.r, c.g, c.b});
+    const int n = 1 << 16;
+    double sum[3] = {0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+      const Color d = PackedPower::encode(c, (float(i) + 0.5f) / float(n)).decode();
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_LE(std::abs(d[k] - c[k]), mx / 127.0f) << k;
+        sum[k] += d[k];
+      }
+    }
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(sum[k] / n, c[k], 1e-6 * mx) << k << " of " << c.r;
+  }
+  EXPECT_EQ(PackedPower::encode(Color(1.0f), 0.0f).decode(), Color(1.0f));  // exact
+  for (const Color& c : {Color(0.0f), Color(1e-31f), Color(-1.0f), Color(std::nanf(""))})
+    EXPECT_EQ(PackedPower::encode(c, 0.5f).decode(), Color(0.0f));
+  EXPECT_EQ(sizeof(PackedPower), 4u);
+}
+
+}  // namespace
+}  // namespace haze

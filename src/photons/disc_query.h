@@ -16,6 +16,7 @@ struct DiscHit {
   uint32_t index;  // the photon's index in the arrays the structure was built from
   float t;         // the photon's projection on the ray: dot(c - o, d)
   float d2;        // its squared distance from the ray's line: |c - o - t d|^2
+  float r2;        // its radius squared
 };
 
 // A set of spheres (photon position, radius) queried by ray segments. query() returns

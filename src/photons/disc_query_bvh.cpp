@@ -314,7 +314,8 @@ uint32_t countNodes(uint32_t p, std::map<uint32_t, uint32_t>& memo) {
 }
 
 // ---- The query structure ----------------------------------------------------------
-static_assert(sizeof(DiscHit) == 12 && offsetof(DiscHit, t) == 4 && offsetof(DiscHit, d2) == 8);
+static_assert(sizeof(DiscHit) == 16 && offsetof(DiscHit, t) == 4 && offsetof(DiscHit, d2) == 8 &&
+              offsetof(DiscHit, r2) == 12);
 
 class BvhDiscQuery final : public DiscQuery {
  public:
@@ -409,7 +410,7 @@ class BvhDiscQuery final : public DiscQuery {
 struct HitBuffer {
   static constexpr int kSize = 512;
   HitBuffer(std::vector<DiscHit>& o, const uint32_t* ix) : out(o), indices(ix) {}
-  DiscHit hits[kSize + 1];  // one spare: the 16-byte store of the last hit spills over
+  DiscHit hits[kSize];
   int n = 0;
   std::vector<DiscHit>& out;
   const uint32_t* indices;
@@ -420,24 +421,24 @@ struct HitBuffer {
     n = 0;
   }
   // Appends the lanes of mask m; the sphere of lane i is at position base + i.
-  void add(unsigned m, uint32_t base, F4 t, F4 d2) {
+  void add(unsigned m, uint32_t base, F4 t, F4 d2, F4 r2) {
 #if defined(__SSE2__)
     __m128 a =
         _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
-    __m128 b = t.v, c = d2.v, d = _mm_setzero_ps();
+    __m128 b = t.v, c = d2.v, d = r2.v;
     _MM_TRANSPOSE4_PS(a, b, c, d);
     float* h = reinterpret_cast<float*>(hits);
-    _mm_storeu_ps(h + 3 * n, a);
+    _mm_storeu_ps(h + 4 * n, a);
     n += int(m & 1);
-    _mm_storeu_ps(h + 3 * n, b);
+    _mm_storeu_ps(h + 4 * n, b);
     n += int((m >> 1) & 1);
-    _mm_storeu_ps(h + 3 * n, c);
+    _mm_storeu_ps(h + 4 * n, c);
     n += int((m >> 2) & 1);
-    _mm_storeu_ps(h + 3 * n, d);
+    _mm_storeu_ps(h + 4 * n, d);
     n += int(m >> 3);
 #else
     for (int i = 0; i < 4; ++i) {
-      hits[n] = {base + uint32_t(i), t.v[i], d2.v[i]};
+      hits[n] = {base + uint32_t(i), t.v[i], d2.v[i], r2.v[i]};
       n += int((m >> i) & 1);
     }
 #endif
@@ -529,7 +530,8 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
       F4 t = vx * dx + vy * dy + vz * dz;
       F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
       F4 d2 = ex * ex + ey * ey + ez * ez;
-      hb.add(maskHit(t, tMin4, tMax4, d2, load4(pk.r2)), p * kPacket, t, d2);
+      const F4 r2 = load4(pk.r2);
+      hb.add(maskHit(t, tMin4, tMax4, d2, r2), p * kPacket, t, d2, r2);
       if (hb.n > HitBuffer::kSize - int(kPacket)) hb.flush();
     }
     nl = 0;

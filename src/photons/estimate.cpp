@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/rng.h"
+
 namespace haze {
 
 Color volumeRadianceEstimate(const PhotonMap& map, const PhaseFunction& phase, const Vec3& x,
@@ -67,9 +69,18 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
   return radii;
 }
 
-Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
-                           const DiscQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<DiscHit>& scratch, Rng& rng) {
+std::vector<DiscPhoton> packDiscPhotons(const PhotonMap& map, uint64_t seed) {
+  std::vector<DiscPhoton> out(map.size());
+  tbb::parallel_for(size_t(0), map.size(), [&](size_t i) {
+    const float u = float(mixSeed(seed, i) >> 40) * 0x1p-24f;
+    out[i] = {PackedPower::encode(map[i].power, u), map[i].wi};
+  });
+  return out;
+}
+
+Color beamRadianceEstimate(const std::vector<DiscPhoton>& photons, const DiscQuery& query,
+                           const Ray& ray, float tMax, const Medium& medium, BeamKernel kernel,
+                           std::vector<DiscHit>& scratch, Rng& rng) {
   scratch.clear();
   query.query(ray, 0.0f, tMax, scratch);
   if (scratch.empty()) return Color(0.0f);
@@ -85,15 +96,14 @@ Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii
   for (const DiscHit& h : scratch) {
     Color t = tr.to(h.t);
     if (t.isBlack() && !tr.anyOrder()) break;  // and so is every later photon
-    const Photon& ph = map[h.index];
-    float r2 = radii[h.index] * radii[h.index];
-    float w = 1.0f / (kPi * r2);
+    const DiscPhoton& ph = photons[h.index];
+    float w = 1.0f / (kPi * h.r2);
     if (kernel == BeamKernel::Biweight) {
-      float u = 1.0f - h.d2 / r2;
+      float u = 1.0f - h.d2 / h.r2;
       w *= 3.0f * u * u;
     }
-    const float p = phase.eval(wo, ph.direction());
-    sum += t * ph.power * (p * w);
+    const float p = phase.eval(wo, ph.wi.decode());
+    sum += t * ph.power.decode() * (p * w);
   }
   return sum;
 }

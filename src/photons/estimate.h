@@ -36,17 +36,30 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
 
 enum class BeamKernel { Constant, Biweight };
 
+// A volume photon as the beam radiance estimate keeps it, beside its query structure
+// whose leaves hold the centre and squared radius (16 bytes): its power, packed, and its
+// direction, 8 bytes (issue 19: a volume photon with its radius in 24 bytes).
+struct DiscPhoton {
+  PackedPower power;
+  OctDirection wi;
+};
+static_assert(sizeof(DiscPhoton) == 8);
+
+// The map's photons packed, in order. Photon i's power is dithered by a hash of (seed,
+// i): the packing is deterministic, and unbiased over the photons.
+std::vector<DiscPhoton> packDiscPhotons(const PhotonMap& map, uint64_t seed);
+
 // The beam radiance estimate along ray over [0, tMax) in medium (Jarosz, Zwicker &
 // Jensen 2008, eq. 24, with DESIGN.md's power convention in which Phi_p holds
 // sigma_s / sigma_t already):
 //   L_m ~= sum_p Tr(x, x(t_p)) p(w, w_p) Phi_p K2(d_p, r_p)
-// over the photons whose disc the segment crosses; query was built from the map's
-// photons in order with the given radii. Kernels normalised over the disc: constant
+// over the photons whose disc the segment crosses; query was built from the photons
+// in order with their radii (DiscHit::r2). Kernels normalised over the disc: constant
 // 1 / (pi r^2), biweight 3 / (pi r^2) (1 - d^2 / r^2)^2. Tr is the closed form in a
 // homogeneous medium, else the medium's (unbiased, stochastic) estimate per photon,
 // drawing on rng.
-Color beamRadianceEstimate(const PhotonMap& map, const std::vector<float>& radii,
-                           const DiscQuery& query, const Ray& ray, float tMax, const Medium& medium,
-                           BeamKernel kernel, std::vector<DiscHit>& scratch, Rng& rng);
+Color beamRadianceEstimate(const std::vector<DiscPhoton>& photons, const DiscQuery& query,
+                           const Ray& ray, float tMax, const Medium& medium, BeamKernel kernel,
+                           std::vector<DiscHit>& scratch, Rng& rng);
 
 }  // namespace haze

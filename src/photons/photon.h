@@ -8,6 +8,7 @@
 //     L_r(x, w) ~= sum_p f_r(w, w_p) Phi_p K2(x - x_p).
 // Phi is already divided by the number of emitted photon paths.
 #pragma once
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -47,6 +48,41 @@ struct OctDirection {
     return normalize(Vec3(x, y, z));
   }
 };
+
+// Shared-exponent RGB in 4 bytes (Ward's RGBE, Graphics Gems II, "Real pixels"): three
+// 8-bit mantissas and one exponent, c_i = m_i 2^(e - 136), e = 0 for black. encode()
+// rounds by dithering with u in [0, 1): floor(c_i s + u), so that over u uniform the
+// decoded power is the input's exactly in expectation (no rounding bias however many
+// photons share a power), its relative error below 1/128 of the largest channel.
+// Channels are clamped at 0; the largest finite channel must lie below 2^100, and those
+// below 2^-100 decode as black.
+struct PackedPower {
+  uint8_t m[3] = {0, 0, 0}, e = 0;
+
+  static PackedPower encode(const Color& c, float u) {
+    const float mx = std::fmax(c.r, std::fmax(c.g, c.b));
+    if (!(mx >= 0x1p-100f)) return {};
+    int ex = 0;
+    std::frexp(std::fmin(mx, 0x1p100f), &ex);  // mx = f 2^ex, f in [0.5, 1)
+    float s = std::ldexp(1.0f, 8 - ex);        // mx s in [128, 256)
+    if (mx * s >= 255.0f) {                    // then floor(mx s + u) <= 255
+      s *= 0.5f;
+      ++ex;
+    }
+    PackedPower p;
+    for (int i = 0; i < 3; ++i)
+      p.m[i] = uint8_t(std::fmin(255.0f, std::floor(std::fmax(c[i], 0.0f) * s + u)));
+    p.e = uint8_t(ex + 128);
+    return p;
+  }
+  Color decode() const {
+    if (e == 0) return Color(0.0f);
+    // 2^(e - 136) built from its bits: e >= 28 here, so the float is normal.
+    const float s = std::bit_cast<float>((uint32_t(e) - 9u) << 23);
+    return Color(float(m[0]) * s, float(m[1]) * s, float(m[2]) * s);
+  }
+};
+static_assert(sizeof(PackedPower) == 4);
 
 struct Photon {
   Vec3 p;               // position

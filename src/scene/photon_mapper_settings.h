@@ -25,7 +25,7 @@ struct PhotonMapperSettings {
   std::string volumeDirect = "photons", beamRadii = "adaptive";
   float radiusScale = 1;
   uint64_t beamPhotons = 25000;
-  float beamRadius = 0.01f;
+  float beamRadius = 0.005f;
   int beamPieces = 8;
   std::string volumeKernel = "constant";
   float alpha = 0.5f;

@@ -3,6 +3,7 @@
 // photons/estimate.h), the photons' radii adaptive or fixed.
 #include <chrono>
 
+#include "core/rng.h"
 #include "integrators/photonmapper/volume_estimator.h"
 #include "photons/estimate.h"
 
@@ -17,42 +18,51 @@ class BeamRadianceEstimator final : public VolumeEstimator {
   bool wantsBeams() const override { return false; }
   int blurDimension() const override { return 2; }
 
+  // The photons it needs are copied into its own arrays (below): the map can go.
+  bool keepsPhotonMap() const override { return false; }
+
   void prepare(const VolumePass& pass) override {
     auto t0 = std::chrono::steady_clock::now();
-    map_ = &pass.photons.maps[kVolumeMap];
-    scale_ = progressiveScale(pass.pass, settings_.alpha, blurDimension());
-    query_.reset();
-    radii_ = {};
+    const PhotonMap& map = pass.photons.maps[kVolumeMap];
+    const float scale = progressiveScale(pass.pass, settings_.alpha, blurDimension());
+    release();
     const float maxR = settings_.volumeLookupRadius > 0 ? pass.volumeRadius : kInfinity;
+    std::vector<float> radii;
     if (settings_.beamRadii == "fixed")
-      radii_.assign(map_->size(), maxR * settings_.radiusScale * scale_);
+      radii.assign(map.size(), maxR * settings_.radiusScale * scale);
     else
-      radii_ =
-          adaptiveRadii(*map_, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale_);
-    std::vector<Vec3> centers(map_->size());
-    for (size_t i = 0; i < map_->size(); ++i) centers[i] = (*map_)[i].p;
+      radii = adaptiveRadii(map, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale);
+    std::vector<Vec3> centers(map.size());
+    for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
     query_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
-    query_->build(centers, radii_);
+    query_->build(centers, radii);
+    // The radii stay in the structure's leaves; power and direction, packed, here.
+    photons_ = packDiscPhotons(map, mixSeed(0xd15c, uint64_t(pass.pass)));
     buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void release() override {
     query_.reset();
-    radii_ = {};
+    photons_ = {};
   }
 
   Color inscattered(const Ray& ray, float tMax, const Medium& medium, Rng& rng) const override {
     if (!query_) return Color(0.0f);
     thread_local std::vector<DiscHit> scratch;
-    return beamRadianceEstimate(*map_, radii_, *query_, ray, tMax, medium, kernel_, scratch, rng);
+    return beamRadianceEstimate(photons_, *query_, ray, tMax, medium, kernel_, scratch, rng);
   }
 
+  // The photon as kept (8 bytes here, with the structure's 16-byte leaf entry: 24) and
+  // the rest of the structure (nodes and the leaves' photon indices).
   double bytesPerPhoton() const override {
-    return query_ && !radii_.empty() ? double(query_->bytes()) / double(radii_.size()) + 4.0 : 0.0;
+    return query_ && !photons_.empty()
+               ? double(query_->bytes()) / double(photons_.size()) + double(sizeof(DiscPhoton))
+               : 0.0;
   }
-  // A radius (4) and the BVH over the volume photons (about 31 bytes per photon
-  // measured; 64 allowed, with the build's scratch) plus the centres it is built from (16).
-  uint64_t memoryEstimate(uint64_t photons) const override { return photons * (4 + 64 + 16); }
+  // The packed photon (8) and the BVH over the volume photons (about 31 bytes per photon
+  // measured; 64 allowed, with the build's scratch) plus the centres and radii it is
+  // built from (16 and 4).
+  uint64_t memoryEstimate(uint64_t photons) const override { return photons * (8 + 64 + 16 + 4); }
   void statistics(std::vector<std::pair<std::string, double>>& out) const override {
     out.emplace_back("beamBuildSeconds", buildSeconds_);
     out.emplace_back("beamBytesPerPhoton", bytesPerPhoton());
@@ -61,8 +71,7 @@ class BeamRadianceEstimator final : public VolumeEstimator {
  private:
   PhotonMapperSettings settings_;
   BeamKernel kernel_;
-  const PhotonMap* map_ = nullptr;
-  std::vector<float> radii_;
+  std::vector<DiscPhoton> photons_;  // in the map's order
   std::unique_ptr<DiscQuery> query_;
   double buildSeconds_ = 0;
 };

@@ -37,7 +37,7 @@ std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics()
       {"photonPaths", double(emitted_)},
       {"globalPhotons", double(photons_.maps[kGlobalMap].size())},
       {"causticPhotons", double(photons_.maps[kCausticMap].size())},
-      {"volumePhotons", double(photons_.maps[kVolumeMap].size())},
+      {"volumePhotons", double(volumePhotons_)},
       {"bytesPerPhoton", double(sizeof(Photon))},
       {"kdTreeBytesPerPhoton", 16.0},
       {"photonPathsCut", double(pathsCut_)},
@@ -158,6 +158,8 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
     step_ = std::clamp(step, R * 1e-3f, R * 0.1f);
   }
   volume_->prepare({scene, photons_, pass, R, volumeRadius, step_});
+  volumePhotons_ = photons_.maps[kVolumeMap].size();
+  if (!volume_->keepsPhotonMap()) photons_.maps[kVolumeMap] = PhotonMap();
 }
 
 Color PhotonMapperIntegrator::directSurface(const Scene& scene, const SurfaceHit& hit,

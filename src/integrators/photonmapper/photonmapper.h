@@ -52,6 +52,7 @@ class PhotonMapperIntegrator final : public Integrator {
   float globalRadius_ = 0, causticRadius_ = 0, step_ = 0;
   // Totals over passes.
   uint64_t emitted_ = 0, pathsCut_ = 0;
+  size_t volumePhotons_ = 0;  // the last pass's (its map may be freed after prepare)
   double traceSeconds_ = 0, buildSeconds_ = 0;
 };
 

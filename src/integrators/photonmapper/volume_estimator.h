@@ -41,6 +41,9 @@ class VolumeEstimator {
   // sets the progressive exponent: r_i = r_1 i^((alpha - 1) / d) (Knaus & Zwicker 2011).
   virtual int blurDimension() const = 0;
   virtual void prepare(const VolumePass& pass) = 0;
+  // Whether inscattered() reads the pass's volume photon map after prepare(); if not,
+  // the photon mapper frees it.
+  virtual bool keepsPhotonMap() const { return wantsPoints(); }
   // Drops the last pass's structures (before the next pass's tracing: the peak memory).
   virtual void release() = 0;
   // The in-scattered radiance along ray over [0, tMax) in medium, as it reaches ray.o:
