@@ -13,9 +13,9 @@
 // thread count.
 //
 // Memory (issue 16's budget): a node is 16 bytes (its box in 16 bits an axis), a piece is
-// a 4-byte reference (the beam and the piece's number; its ends are computed again at
-// query time), and a beam adds its decoded direction (12 bytes: decoding the octahedral
-// one in every test slowed the queries). Whole beams: about 27 bytes a beam.
+// a 4-byte reference (the beam and the piece's number; its ends are computed again in
+// the leaf), and a beam adds the 32-byte record its tests read (origin, decoded
+// direction, length, piece length). Whole beams: about 47 bytes a beam.
 #include "photons/beam_query.h"
 
 #include <tbb/parallel_invoke.h>
@@ -155,6 +155,16 @@ inline void pieceBounds(float l, float step, uint32_t j, float& v0, float& v1) {
   v1 = std::min(l, float(j + 1) * step);
 }
 
+// What a leaf's test reads of a beam, in one 32-byte record: its line, its length and
+// its pieces' length.
+struct alignas(32) BeamLine {
+  Vec3 o;
+  float length;
+  Vec3 d;
+  float step;
+};
+static_assert(sizeof(BeamLine) == 32);
+
 // 16 bytes: the box quantised to 16 bits an axis within the tree's bounds (rounded
 // outwards, and one step more against the rounding of the dequantised planes), and
 // either the second child's index (the first follows the node) or a leaf's first piece
@@ -195,9 +205,10 @@ class BvhBeamQuery final : public BeamQuery {
   BvhBeamQuery(float pieceLength, int blur) : pieceLength_(pieceLength), blur_(blur) {}
 
   void build(const std::vector<PhotonBeam>& beams, float radius) override {
-    beams_ = &beams;
-    dirs_.resize(beams.size());
-    for (size_t i = 0; i < beams.size(); ++i) dirs_[i] = beams[i].dir();
+    lines_.resize(beams.size());
+    for (size_t i = 0; i < beams.size(); ++i)
+      lines_[i] = {beams[i].o, beams[i].length, beams[i].dir(),
+                   pieceStep(beams[i].length, pieceLength_)};
     r2_ = radius * radius;
     refs_.clear();
     nodes_.clear();
@@ -207,7 +218,7 @@ class BvhBeamQuery final : public BeamQuery {
     for (size_t i = 0; i < beams.size(); ++i) {
       const float l = beams[i].length;
       if (!(l > 0)) continue;
-      const float step = pieceStep(l, pieceLength_);
+      const float step = lines_[i].step;
       for (uint32_t j = 0; j < kMaxPieces; ++j) {
         float v0, v1;
         pieceBounds(l, step, j, v0, v1);
@@ -224,11 +235,10 @@ class BvhBeamQuery final : public BeamQuery {
     centers_.resize(refs_.size());
     Box all;
     for (size_t k = 0; k < refs_.size(); ++k) {
-      const PhotonBeam& pb = beams[refs_[k] >> kPieceBits];
-      const Vec3 d = dirs_[refs_[k] >> kPieceBits];
+      const BeamLine& pb = lines_[refs_[k] >> kPieceBits];
+      const Vec3 d = pb.d;
       float v0, v1;
-      pieceBounds(pb.length, pieceStep(pb.length, pieceLength_), refs_[k] & (kMaxPieces - 1), v0,
-                  v1);
+      pieceBounds(pb.length, pb.step, refs_[k] & (kMaxPieces - 1), v0, v1);
       Box b;
       b.grow(pb.o + d * v0);
       b.grow(pb.o + d * v1);
@@ -259,15 +269,16 @@ class BvhBeamQuery final : public BeamQuery {
   void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
     out.clear();
     if (nodes_.empty()) return;
-    const Vec3 inv(1.0f / ray.d.x, 1.0f / ray.d.y, 1.0f / ray.d.z);
-    const std::vector<PhotonBeam>& beams = *beams_;
+    const RayBoxes rb{{origin_.x - ray.o.x, origin_.y - ray.o.y, origin_.z - ray.o.z},
+                      {step_[0], step_[1], step_[2]},
+                      {1.0f / ray.d.x, 1.0f / ray.d.y, 1.0f / ray.d.z}};
     uint32_t stack[64];
     int sp = 0;
     uint32_t n = 0;
     BeamHit h;
     for (;;) {
       const Node& node = nodes_[n];
-      if (hitsBox(node, ray.o, inv, tMin, tMax)) {
+      if (hitsBox(node, rb, tMin, tMax)) {
         const uint32_t count = node.count();
         if (count == 0) {
           stack[sp++] = node.index();
@@ -276,11 +287,10 @@ class BvhBeamQuery final : public BeamQuery {
         }
         for (uint32_t k = node.index(); k < node.index() + count; ++k) {
           const uint32_t i = refs_[k] >> kPieceBits;
-          const PhotonBeam& b = beams[i];
+          const BeamLine& b = lines_[i];
           float v0, v1;
-          pieceBounds(b.length, pieceStep(b.length, pieceLength_), refs_[k] & (kMaxPieces - 1), v0,
-                      v1);
-          if (beamTest(blur_, ray.o, ray.d, tMin, tMax, b.o, dirs_[i], v0, v1, r2_, h)) {
+          pieceBounds(b.length, b.step, refs_[k] & (kMaxPieces - 1), v0, v1);
+          if (beamTest(blur_, ray.o, ray.d, tMin, tMax, b.o, b.d, v0, v1, r2_, h)) {
             h.beam = i;
             out.push_back(h);
           }
@@ -293,17 +303,21 @@ class BvhBeamQuery final : public BeamQuery {
 
   size_t bytes() const override {
     return nodes_.size() * sizeof(Node) + refs_.size() * sizeof(uint32_t) +
-           dirs_.size() * sizeof(Vec3);
+           lines_.size() * sizeof(BeamLine);
   }
   std::string name() const override { return "bvh"; }
 
  private:
-  bool hitsBox(const Node& b, const Vec3& o, const Vec3& inv, float tMin, float tMax) const {
+  // The ray as the box tests take it: the tree's low corner relative to the ray's
+  // origin, the quantisation steps and the inverse direction, an axis each.
+  struct RayBoxes {
+    float base[3], step[3], inv[3];
+  };
+  static bool hitsBox(const Node& b, const RayBoxes& r, float tMin, float tMax) {
     float t0 = tMin, t1 = tMax;
     for (int a = 0; a < 3; ++a) {
-      const float lo = origin_[a] + float(b.lo[a]) * step_[a];
-      const float hi = origin_[a] + float(b.hi[a]) * step_[a];
-      float ta = (lo - o[a]) * inv[a], tb = (hi - o[a]) * inv[a];
+      float ta = (float(b.lo[a]) * r.step[a] + r.base[a]) * r.inv[a];
+      float tb = (float(b.hi[a]) * r.step[a] + r.base[a]) * r.inv[a];
       if (ta > tb) std::swap(ta, tb);
       // (NaN from 0 * inf, a ray in a slab's plane, keeps the interval: conservative.)
       t0 = ta > t0 ? ta : t0;
@@ -402,9 +416,8 @@ class BvhBeamQuery final : public BeamQuery {
 
   float pieceLength_;
   int blur_;
-  const std::vector<PhotonBeam>* beams_ = nullptr;
-  std::vector<Vec3> dirs_;      // the beams' directions, decoded
-  std::vector<uint32_t> refs_;  // the pieces, in leaf order (pieceRef)
+  std::vector<BeamLine> lines_;  // the beams, as the tests read them
+  std::vector<uint32_t> refs_;   // the pieces, in leaf order (pieceRef)
   std::vector<Node> nodes_;
   Vec3 origin_;                           // the tree's bounds' low corner,
   float step_[3] = {}, invStep_[3] = {};  // and its quantisation step an axis

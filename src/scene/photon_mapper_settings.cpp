@@ -75,7 +75,7 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
       numberRow("beamPieces", &S::beamPieces,
                 "haze: the most pieces of 16 radii, on average, the beams' query structure cuts "
                 "a beam into (beams, beams2d): more make faster queries and take more memory, "
-                "about 15 bytes each; 1: whole beams, about 27 bytes a beam beside the beam's 34",
+                "about 13 bytes each; 1: whole beams, about 47 bytes a beam beside the beam's 34",
                 1, 32),
       choiceRow("volumeKernel", &S::volumeKernel,
                 "haze: the kernel of the beam estimate, over the disc: 1/(pi r^2), or 3/(pi r^2) "

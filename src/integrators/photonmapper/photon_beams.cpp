@@ -61,10 +61,10 @@ class PhotonBeamsEstimator final : public VolumeEstimator {
     return double(sizeof(PhotonBeam) + 2) + double(query_->bytes()) / double(beams_->size());
   }
   // Beams per photon path vary with the scene; 4 flights per path are allowed, each a
-  // beam (34 bytes) and its query structure (its decoded direction, 12 bytes, and
-  // beamPieces pieces of a 4-byte reference and 16-byte nodes for every 2 pieces at most).
+  // beam (34 bytes) and its query structure (its 32-byte record, and beamPieces pieces
+  // of a 4-byte reference and 16-byte nodes for every 2 pieces at most).
   uint64_t memoryEstimate(uint64_t paths) const override {
-    return paths * 4 * (34 + 12 + uint64_t(settings_.beamPieces) * (4 + 8));
+    return paths * 4 * (34 + 32 + uint64_t(settings_.beamPieces) * (4 + 8));
   }
   void statistics(std::vector<std::pair<std::string, double>>& out) const override {
     out.emplace_back("beams", beams_ ? double(beams_->size()) : 0.0);
