@@ -8,7 +8,8 @@
 # --time, and prints a table: estimator, photons (or beams) per pass, passes, seconds, RMSE, relMSE, and relMSE ratio
 # of march to it (> 1: better than march); and both again with the reference's own noise
 # (half the relMSE between the two references) taken off, since E[relMSE(X, ref)] is
-# relMSE(X, truth) plus the reference's noise.
+# relMSE(X, truth) plus the reference's noise. A second table gives each run's time split
+# (tracing, kd-trees, radii and query structure, camera rays; issue 19).
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP / BEAMS_SPP (samples per
 # pixel per photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS / BEAMS_PARAMS (extra
@@ -86,4 +87,15 @@ for line in "$march" "$beam" ${beams:+"$beams"} ${vp:+"$vp"}; do
   [ "$label" = volpath ] && photons="-"
   awk -v l="$label" -v p="$photons" -v n="$passes" -v s="$secs" -v e="$rmse" -v r="$rel" \
     -v m="$marchRel" -v f="$floor" 'BEGIN { printf "| %s | %s | %d | %.1f | %.5f | %.6f | %.2f | %.6f | %.2f |\n", l, p, n, s, e, r, m / r, r - f, (m - f) / (r - f) }'
+done
+# The time split of each run (its --stats): photon tracing, the maps' kd-trees, the
+# volume estimator's radii and query structure, and the rest, the camera rays.
+echo
+echo "| estimator | tracing (s) | kd-trees (s) | radii and structure (s) | camera (s) |"
+echo "|---|---|---|---|---|"
+for label in march beam ${beams:+beams} ${vp:+volpath}; do
+  st=out/eq-$name-$label-$T.json
+  awk -v l="$label" -v all="$(json "$st" render_seconds)" -v t="$(json "$st" photonTraceSeconds)" \
+    -v k="$(json "$st" kdBuildSeconds)" -v b="$(json "$st" beamBuildSeconds)" \
+    'BEGIN { printf "| %s | %.2f | %.2f | %.2f | %.2f |\n", l, t, k, b, all - t - k - b }'
 done
