@@ -507,12 +507,6 @@ TEST(PhotonRecord, LayoutAndFields) {
   EXPECT_EQ(p.power.g, 0.25f);
 }
 
-}  // namespace
-}  // namespace haze
-
-namespace haze {
-namespace {
-
 TEST(PackedPower, DitheredRoundingIsUnbiasedAndClose) {
   // Over dither values u uniform in [0, 1) the decoded mean is the input to float
   // precision, also in a channel far below the largest; each decode is within 1/127 of

@@ -101,46 +101,6 @@ bool beamTest(int blur, const Vec3& o1, const Vec3& d1, float tMin, float tMax, 
                    : closestApproach(o1, d1, tMin, tMax, o2, d2, v0, v1, r2, h);
 }
 
-struct Line {
-  Vec3 o, d;
-};
-
-std::vector<Line> decodeLines(const std::vector<PhotonBeam>& beams) {
-  std::vector<Line> lines(beams.size());
-  for (size_t i = 0; i < beams.size(); ++i) lines[i] = {beams[i].o, beams[i].dir()};
-  return lines;
-}
-
-class BruteForceBeamQuery final : public BeamQuery {
- public:
-  explicit BruteForceBeamQuery(int blur) : blur_(blur) {}
-  void build(const std::vector<PhotonBeam>& beams, float radius) override {
-    lines_ = decodeLines(beams);
-    lengths_.resize(beams.size());
-    for (size_t i = 0; i < beams.size(); ++i) lengths_[i] = beams[i].length;
-    r2_ = radius * radius;
-  }
-  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
-    out.clear();
-    BeamHit h;
-    for (size_t i = 0; i < lines_.size(); ++i) {
-      if (!beamTest(blur_, ray.o, ray.d, tMin, tMax, lines_[i].o, lines_[i].d, 0.0f, lengths_[i],
-                    r2_, h))
-        continue;
-      h.beam = uint32_t(i);
-      out.push_back(h);
-    }
-  }
-  size_t bytes() const override { return lines_.size() * (sizeof(Line) + 4); }
-  std::string name() const override { return "all-pairs"; }
-
- private:
-  int blur_;
-  std::vector<Line> lines_;
-  std::vector<float> lengths_;
-  float r2_ = 0;
-};
-
 // A beam's pieces: of length L, or longer where the beam would need more than
 // kMaxPieces of them (whole beams: one piece); piece j covers [j step, min(l, (j + 1)
 // step)). Build and query cut with this one function, so the pieces tile [0, l) the same
@@ -164,6 +124,41 @@ struct alignas(32) BeamLine {
   float step;
 };
 static_assert(sizeof(BeamLine) == 32);
+
+// The beams' records, their pieces of length pieceLength (kInfinity: whole beams).
+std::vector<BeamLine> beamLines(const std::vector<PhotonBeam>& beams, float pieceLength) {
+  std::vector<BeamLine> lines(beams.size());
+  for (size_t i = 0; i < beams.size(); ++i)
+    lines[i] = {beams[i].o, beams[i].length, beams[i].dir(),
+                pieceStep(beams[i].length, pieceLength)};
+  return lines;
+}
+
+class BruteForceBeamQuery final : public BeamQuery {
+ public:
+  explicit BruteForceBeamQuery(int blur) : blur_(blur) {}
+  void build(const std::vector<PhotonBeam>& beams, float radius) override {
+    lines_ = beamLines(beams, kInfinity);
+    r2_ = radius * radius;
+  }
+  void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const override {
+    out.clear();
+    BeamHit h;
+    for (size_t i = 0; i < lines_.size(); ++i) {
+      const BeamLine& b = lines_[i];
+      if (!beamTest(blur_, ray.o, ray.d, tMin, tMax, b.o, b.d, 0.0f, b.length, r2_, h)) continue;
+      h.beam = uint32_t(i);
+      out.push_back(h);
+    }
+  }
+  size_t bytes() const override { return lines_.size() * sizeof(BeamLine); }
+  std::string name() const override { return "all-pairs"; }
+
+ private:
+  int blur_;
+  std::vector<BeamLine> lines_;
+  float r2_ = 0;
+};
 
 // 16 bytes: the box quantised to 16 bits an axis within the tree's bounds (rounded
 // outwards, and one step more against the rounding of the dequantised planes), and
@@ -205,10 +200,7 @@ class BvhBeamQuery final : public BeamQuery {
   BvhBeamQuery(float pieceLength, int blur) : pieceLength_(pieceLength), blur_(blur) {}
 
   void build(const std::vector<PhotonBeam>& beams, float radius) override {
-    lines_.resize(beams.size());
-    for (size_t i = 0; i < beams.size(); ++i)
-      lines_[i] = {beams[i].o, beams[i].length, beams[i].dir(),
-                   pieceStep(beams[i].length, pieceLength_)};
+    lines_ = beamLines(beams, pieceLength_);
     r2_ = radius * radius;
     refs_.clear();
     nodes_.clear();
@@ -236,12 +228,11 @@ class BvhBeamQuery final : public BeamQuery {
     Box all;
     for (size_t k = 0; k < refs_.size(); ++k) {
       const BeamLine& pb = lines_[refs_[k] >> kPieceBits];
-      const Vec3 d = pb.d;
       float v0, v1;
       pieceBounds(pb.length, pb.step, refs_[k] & (kMaxPieces - 1), v0, v1);
       Box b;
-      b.grow(pb.o + d * v0);
-      b.grow(pb.o + d * v1);
+      b.grow(pb.o + pb.d * v0);
+      b.grow(pb.o + pb.d * v1);
       Vec3 scale = vmax(vabs(b.lo), vabs(b.hi));
       Vec3 pad = Vec3(radius) + scale * 1e-5f;
       b.lo = b.lo - pad;

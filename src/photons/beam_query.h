@@ -47,7 +47,6 @@ bool cylinderChord(const Vec3& o1, const Vec3& d1, float tMin, float tMax, const
 class BeamQuery {
  public:
   virtual ~BeamQuery() = default;
-  // The structure may keep a reference to `beams`: they must outlive it, unchanged.
   virtual void build(const std::vector<PhotonBeam>& beams, float radius) = 0;
   virtual void query(const Ray& ray, float tMin, float tMax, std::vector<BeamHit>& out) const = 0;
   virtual size_t bytes() const = 0;  // memory of the structure beside the beams

@@ -38,8 +38,8 @@ void recordHit(const RTCFilterFunctionNArguments* args) {
     Vec3 oc = Vec3(s[0], s[1], s[2]) - c->o;
     float t = dot(oc, c->d);
     float d2 = lengthSquared(oc - c->d * t);
-    if (t >= c->tMin && t < c->tMax && d2 < s[3] * s[3])
-      c->out->push_back({prim, t, d2, s[3] * s[3]});
+    float r2 = s[3] * s[3];
+    if (t >= c->tMin && t < c->tMax && d2 < r2) c->out->push_back({prim, t, d2, r2});
   }
 }
 
