@@ -4,7 +4,8 @@
 # Renders a volpath reference once (cached under out/, keyed by the scene's content and
 # the resolution), then the photon mapper with 62500 .. 4000000 photons in the global
 # and volume maps, and prints photons, seconds, RMSE, relMSE and mean bias from
-# `haze diff`.
+# `haze diff`. The volume estimate is the march (issue 3's figures) unless an extra
+# -P volumeEstimate=... says otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=${1:-scenes/smoky-cornell.xml}
@@ -24,7 +25,7 @@ for n in 62500 250000 1000000 4000000; do
   img=out/conv-$n.pfm
   stats=out/conv-$n.json
   $haze render "$scene" --integrator photonmapper -D res="$res" --spp "$spp" \
-    -P globalPhotons=$n -P volumePhotons=$n "$@" -o "$img" --stats "$stats" -q
+    -P volumeEstimate=march -P globalPhotons=$n -P volumePhotons=$n "$@" -o "$img" --stats "$stats" -q
   secs=$(grep -o '"render_seconds": [0-9.e+-]*' "$stats" | cut -d' ' -f2)
   $haze diff "$img" "$ref" --json out/conv-$n-diff.json > /dev/null
   d=out/conv-$n-diff.json

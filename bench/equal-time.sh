@@ -15,7 +15,9 @@
 # pixel per photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS / BEAMS_PARAMS (extra
 # "-P name=value" arguments), NO_BEAMS (set: leave photon beams out), THREADS,
 # NO_VOLPATH (set: leave volpath out), REF_ONLY (set: only make sure the references
-# exist), HAZE (the binary, default build/haze). Besides the table, out/eq-NAME-SECONDS.tsv holds the same figures and the
+# exist), HAZE (the binary, default build/haze), REF_A and REF_B (two images to use as
+# the references instead of volpath's, e.g. long progressive-beams renders where volpath
+# does not converge). Besides the table, out/eq-NAME-SECONDS.tsv holds the same figures and the
 # image paths, for bench/gallery.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,8 +30,8 @@ haze=${HAZE:-build/haze}
 mkdir -p out
 name=$(basename "$scene" .xml)
 key=$(sha1sum < "$scene" | cut -c1-12)
-refA=out/ref-$name-$key-$res-$ref_spp-a.pfm
-refB=out/ref-$name-$key-$res-$ref_spp-b.pfm
+refA=${REF_A:-out/ref-$name-$key-$res-$ref_spp-a.pfm}
+refB=${REF_B:-out/ref-$name-$key-$res-$ref_spp-b.pfm}
 for r in "$refA" "$refB"; do
   if [ ! -f "$r" ]; then
     seed=1; [ "$r" = "$refB" ] && seed=2
@@ -77,7 +79,9 @@ tsv=out/eq-$name-$T.tsv
   done
 } > "$tsv"
 echo
-echo "$name, $T s per estimator, ${res}x${res}, reference volpath $ref_spp spp (its own noise adds ~$floor to every relMSE), $threads threads"
+refName="volpath $ref_spp spp"
+[ -n "${REF_A:-}" ] && refName="$refA and $refB"
+echo "$name, $T s per estimator, ${res}x${res}, reference $refName (its own noise adds ~$floor to every relMSE), $threads threads"
 echo "march: ${MARCH_SPP:-4} spp per pass ${MARCH_PARAMS:-}; beam: ${BEAM_SPP:-4} spp per pass ${BEAM_PARAMS:-}; beams: ${BEAMS_SPP:-4} spp per pass ${BEAMS_PARAMS:-}"
 echo
 echo "| estimator | volume photons (beams) per pass | passes | seconds | RMSE | relMSE | march relMSE / this | relMSE - reference noise | ratio, reference noise removed |"

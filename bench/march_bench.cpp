@@ -20,6 +20,7 @@ const ReferencedScene& cornell64() {
 void BM_MarchRender(benchmark::State& state) {
   const ReferencedScene& scene = cornell64();
   Properties props("integrator", "photonmapper", {});
+  props.set("volumeEstimate", Properties::Kind::String, std::string("march"), {});
   double relMse = 0, steps = 0;
   uint64_t seed = 1;
   for (auto _ : state) {

@@ -107,7 +107,7 @@ BENCHMARK(BM_KnnQuery)
 
 // The beam radiance estimate's adaptive radii (each photon's distance to its k-th
 // nearest, k 120, the default volumeLookupSize) of the default scene's 250k volume
-// photons, one thread.
+// photons, one thread; the argument is radiusGroup (one search for each run of that many).
 void BM_AdaptiveRadii(benchmark::State& state) {
   static const PhotonTracingResult traced = [] {
     PhotonTracerSettings settings;
@@ -118,12 +118,19 @@ void BM_AdaptiveRadii(benchmark::State& state) {
   const PhotonMap& map = traced.maps[kVolumeMap];
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   for (auto _ : state) {
-    std::vector<float> radii = adaptiveRadii(map, 120, kInfinity, 1.0f);
+    std::vector<float> radii = adaptiveRadii(map, 120, kInfinity, 1.0f, int(state.range(0)));
     benchmark::DoNotOptimize(radii.data());
   }
   state.SetItemsProcessed(state.iterations() * int64_t(map.size()));
 }
-BENCHMARK(BM_AdaptiveRadii)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AdaptiveRadii)
+    ->ArgName("group")
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // build() of n uniform photons (all threads); the copy of the input is not timed.
 void BM_KdBuild(benchmark::State& state) {

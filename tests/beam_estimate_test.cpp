@@ -99,6 +99,41 @@ TEST(BeamEstimate, AdaptiveRadiiAreEachPhotonsKthDistance) {
   }
 }
 
+TEST(BeamEstimate, GroupedRadiiAreTheRunsMiddlePhotonsKthDistance) {
+  // radiusGroup g: runs of g consecutive photons (kd-tree order) share one search at the
+  // run's middle photon. Each radius is that photon's k-th distance exactly, and, the
+  // k-th distance being 1-Lipschitz, within the photon's distance to it of its own.
+  Rng rng(9);
+  std::vector<Photon> ph;
+  for (int i = 0; i < 20003; ++i) {  // not a multiple of the group: a short last run
+    Vec3 p(rng.next1D(), rng.next1D(), rng.next1D());
+    p = Vec3(p.x * p.x, p.y, p.z * 0.1f);  // a density gradient and a flat slab
+    ph.emplace_back(p, Vec3(0, 0, 1), Color(1.0f), 0);
+  }
+  PhotonMap map(ph);
+  map.build();
+  const int k = 40;
+  for (int g : {3, 8}) {
+    std::vector<float> radii = adaptiveRadii(map, k, kInfinity, 1.0f, g);
+    KnnResult res;
+    double offSum = 0;
+    for (size_t lo = 0; lo < map.size(); lo += size_t(g)) {
+      const size_t hi = std::min(lo + size_t(g), map.size()), mid = lo + (hi - lo - 1) / 2;
+      map.knn(map[mid].p, k, kInfinity, res);
+      for (size_t i = lo; i < hi; ++i) {
+        ASSERT_EQ(radii[i], std::sqrt(res.radius2)) << "photon " << i << ", group " << g;
+        KnnResult own;
+        map.knn(map[i].p, k, kInfinity, own);
+        const float off = std::abs(radii[i] - std::sqrt(own.radius2));
+        ASSERT_LE(off, length(map[i].p - map[mid].p) * (1 + 1e-5f) + 1e-7f) << "photon " << i;
+        offSum += off / std::sqrt(own.radius2);
+      }
+    }
+    // And it is small on average: the run spans a small part of a k-neighbourhood.
+    EXPECT_LT(offSum / double(map.size()), 0.1) << "group " << g;
+  }
+}
+
 TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
   // 100000 photons uniform in the unit cube, total power 1, isotropic phase, no
   // attenuation: sigma_s L_i = N Phi / V / (4 pi) = 1 / (4 pi) everywhere, so a

@@ -17,7 +17,7 @@ TEST(PhotonMapperSettings, EmptyElementGivesTheStructsDefaults) {
   PhotonMapperSettings s = PhotonMapperSettings::parse(p);
   EXPECT_EQ(s.echo(), PhotonMapperSettings{}.echo());
   EXPECT_EQ(s.volumePhotons, 250000u);
-  EXPECT_EQ(s.volumeEstimate, "march");
+  EXPECT_EQ(s.volumeEstimate, "beam");  // as Mitsuba's photonmapper, which gathers by the BRE
   EXPECT_FLOAT_EQ(s.alpha, 0.5f);
 }
 

@@ -20,10 +20,13 @@
 namespace haze {
 namespace {
 
-// A photon mapper of the default settings as `set` changes them.
+// A photon mapper of the default settings with the march's volume estimate (this file's
+// tests are the march's; the default, the beam estimate, has beam_estimate_test), as
+// `set` changes them.
 template <class F>
 std::unique_ptr<PhotonMapperIntegrator> photonMapper(F&& set) {
   PhotonMapperSettings s;
+  s.volumeEstimate = "march";
   set(s);
   return std::make_unique<PhotonMapperIntegrator>(s);
 }

@@ -32,7 +32,12 @@ Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const BSDF
 // Each photon's radius for the beam estimate: the distance to its k-th nearest photon
 // (itself included) or maxRadius when fewer than k lie within it (kInfinity: no bound;
 // then 0 for a map of fewer than k photons), times scale. In parallel.
-std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, float scale);
+// With group > 1 the map's photons, in kd-tree order, go in runs of `group`, and one
+// search at each run's middle photon gives the whole run its radius: the k-th distance is
+// 1-Lipschitz in the position, so a photon's radius is off by at most its distance to
+// that middle photon (issue 19: the radii in a fraction of the time).
+std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, float scale,
+                                 int group = 1);
 
 enum class BeamKernel { Constant, Biweight };
 

@@ -64,6 +64,11 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "volumeLookupSize-th nearest (clamped by volumeLookupRadius if > 0); fixed, "
                 "volumeLookupRadius (which must then be > 0)",
                 {"adaptive", "fixed"}),
+      numberRow("radiusGroup", &S::radiusGroup,
+                "haze: the adaptive beam radii: one k-nearest search for each run of this many "
+                "photons, neighbours in the kd-tree's order, whose radius they all take (off by "
+                "at most a photon's distance to the run's middle one); 1: a search each",
+                1, 64),
       numberRow("radiusScale", &S::radiusScale, "haze: factor on every beam radius", 0, 1e6, true),
       numberRow("beamPhotons", &S::beamPhotons,
                 "haze: photon paths per pass whose flights are stored as beams (beams, beams2d)", 1,

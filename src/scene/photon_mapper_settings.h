@@ -18,12 +18,13 @@ struct PhotonMapperSettings {
   float globalLookupRadius = 0.05f, causticLookupRadius = 0.0125f;
   int lookupSize = 120;
   bool hideEmitters = false;
-  std::string volumeEstimate = "march";
+  std::string volumeEstimate = "beam";
   float stepSize = 0;
   int volumeLookupSize = 120;
   float volumeLookupRadius = 0;
   std::string volumeDirect = "photons", beamRadii = "adaptive";
   float radiusScale = 1;
+  int radiusGroup = 8;
   uint64_t beamPhotons = 25000;
   float beamRadius = 0.005f;
   int beamPieces = 8;

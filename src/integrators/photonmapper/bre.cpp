@@ -31,7 +31,8 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     if (settings_.beamRadii == "fixed")
       radii.assign(map.size(), maxR * settings_.radiusScale * scale);
     else
-      radii = adaptiveRadii(map, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale);
+      radii = adaptiveRadii(map, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale,
+                            settings_.radiusGroup);
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
     query_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();

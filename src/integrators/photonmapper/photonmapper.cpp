@@ -85,10 +85,12 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
   s.exchange = exchange_;
   if (deadline_ && pass == 0) {
     // Later passes start only when they are expected to fit. The first one's tracing may
-    // take half the time left: the maps' build (about half as long as the
-    // tracing of their photons, measured) and one sample per pixel still have to fit.
+    // take a third of the time left: the maps' build and the volume estimator's radii and
+    // structure (together about as long as the tracing of their photons with the beam
+    // estimate, measured; half as long with the march) and one sample per pixel still
+    // have to fit.
     const auto now = std::chrono::steady_clock::now();
-    s.deadline = now + (*deadline_ - now) / 2;
+    s.deadline = now + (*deadline_ - now) / 3;
   }
   // The last pass's photons and beams go first: they would double the peak memory.
   photons_ = PhotonTracingResult();
