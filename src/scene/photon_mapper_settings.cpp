@@ -69,7 +69,11 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "photons, neighbours in the kd-tree's order, whose radius they all take (off by "
                 "at most a photon's distance to the run's middle one); 1: a search each",
                 1, 64),
-      numberRow("radiusScale", &S::radiusScale, "haze: factor on every beam radius", 0, 1e6, true),
+      numberRow("radiusScale", &S::radiusScale,
+                "haze: factor on the beam estimate's adaptive radii (fixed ones are "
+                "volumeLookupRadius as given): 0.7 had the lowest error at 60 s, or within 2 % "
+                "of it, on five shipped scenes (docs/results.md)",
+                0, 1e6, true),
       numberRow("beamPhotons", &S::beamPhotons,
                 "haze: photon paths per pass whose flights are stored as beams (beams, beams2d)", 1,
                 kCount),

@@ -23,7 +23,7 @@ struct PhotonMapperSettings {
   int volumeLookupSize = 120;
   float volumeLookupRadius = 0;
   std::string volumeDirect = "photons", beamRadii = "adaptive";
-  float radiusScale = 1;
+  float radiusScale = 0.7f;
   int radiusGroup = 8;
   uint64_t beamPhotons = 25000;
   float beamRadius = 0.005f;

@@ -29,7 +29,7 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     const float maxR = settings_.volumeLookupRadius > 0 ? pass.volumeRadius : kInfinity;
     std::vector<float> radii;
     if (settings_.beamRadii == "fixed")
-      radii.assign(map.size(), maxR * settings_.radiusScale * scale);
+      radii.assign(map.size(), maxR * scale);  // as given: radiusScale is the adaptive radii's
     else
       radii = adaptiveRadii(map, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale,
                             settings_.radiusGroup);
