@@ -98,6 +98,6 @@ def test_info_and_integrator_parameters(fog_box_file, source):
     scene = haze.load(source / "scenes" / "smoky-cornell.xml")
     p = scene.integrator_parameters("photonmapper", params={"volumeEstimate": "beams"})
     assert p["volumeEstimate"] == "beams" and p["globalPhotons"] == 250000
-    assert p["hideEmitters"] is False and p["radiusScale"] == 1.0
+    assert p["hideEmitters"] is False and p["radiusScale"] == pytest.approx(0.7)  # a float
     assert p["stepSize"] == 0  # "0 (automatic)" in haze info
     assert scene.integrator_parameters()["maxDepth"] == -1  # the scene's volpath
