@@ -55,23 +55,24 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
   std::vector<float> radii(map.size(), 0.0f);
   const float maxR2 = maxRadius < kInfinity ? maxRadius * maxRadius : kInfinity;
   const size_t g = size_t(std::max(group, 1)), runs = (map.size() + g - 1) / g;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, runs, std::max<size_t>(1, 1024 / g)),
-                    [&](const auto& r) {
-                      KnnResult res;
-                      float last2 = kInfinity;  // the previous search's squared radius
-                      for (size_t run = r.begin(); run < r.end(); ++run) {
-                        const size_t lo = run * g, hi = std::min(lo + g, map.size());
-                        // The map is in kd-tree order, so consecutive photons are near each other
-                        // and so are their radii: the last one is the search's hint (the same
-                        // radii; 1.94 times faster on the default scene's volume map, k 120, bench
-                        // BM_AdaptiveRadii).
-                        map.knnNear(map[lo + (hi - lo - 1) / 2].p, k, maxR2, last2, res);
-                        last2 = res.radius2;
-                        const float radius = std::sqrt(res.radius2);
-                        std::fill(radii.begin() + ptrdiff_t(lo), radii.begin() + ptrdiff_t(hi),
-                                  radius < kInfinity ? radius * scale : 0.0f);
-                      }
-                    });
+  // Runs [r.begin(), r.end()), each of g photons (the last one shorter) sharing the search
+  // at its middle photon.
+  auto searchRuns = [&](const tbb::blocked_range<size_t>& r) {
+    KnnResult res;
+    float last2 = kInfinity;  // the previous search's squared radius
+    for (size_t run = r.begin(); run < r.end(); ++run) {
+      const size_t lo = run * g, hi = std::min(lo + g, map.size());
+      // The map is in kd-tree order, so consecutive photons are near each other and so
+      // are their radii: the last one is the search's hint (the same radii; 1.94 times
+      // faster on the default scene's volume map, k 120, bench BM_AdaptiveRadii).
+      map.knnNear(map[lo + (hi - lo - 1) / 2].p, k, maxR2, last2, res);
+      last2 = res.radius2;
+      const float radius = std::sqrt(res.radius2);
+      std::fill(radii.begin() + ptrdiff_t(lo), radii.begin() + ptrdiff_t(hi),
+                radius < kInfinity ? radius * scale : 0.0f);
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, runs, std::max<size_t>(1, 1024 / g)), searchRuns);
   return radii;
 }
 
