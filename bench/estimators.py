@@ -4,7 +4,7 @@ the Python module: each run renders SCENE for --time seconds and is compared wit
 references.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/estimators.py --scene S.xml \\
-        --ref A.pfm --ref B.pfm [--time 60] [--res 128] [--spp 4] \\
+        --ref A.pfm --ref B.pfm [--time 60] [--res 128] [--spp 4 (0: the scene's own)] \\
         LABEL:ESTIMATE[:name=value,...] ...
 
 e.g.  beams100k:beams:beamPhotons=100000   bre:beam   b2d:beams2d:beamRadius=0.005
@@ -45,7 +45,8 @@ def main():
     ap.add_argument("--ref", action="append", required=True, help="twice: two references")
     ap.add_argument("--time", type=float, default=60)
     ap.add_argument("--res", type=int, default=128)
-    ap.add_argument("--spp", type=int, default=4, help="samples per pixel per photon pass")
+    ap.add_argument("--spp", type=int, default=4,
+                    help="the scene's sampleCount (-D spp); 0: the scene's own")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--drop", type=int, default=16)
     ap.add_argument("runs", nargs="+")
@@ -54,11 +55,13 @@ def main():
         ap.error("--ref takes two references")
     ref_a, ref_b = (haze.read_image(r) for r in args.ref)
     noise, noise_trimmed = (x / 2 for x in errors(ref_a, ref_b, args.drop))
-    print(f"{args.scene} at {args.res}x{args.res}, {args.time:g} s each, {args.spp} spp a pass; "
+    print(f"{args.scene} at {args.res}x{args.res}, {args.time:g} s each, "
+          f"{f'-D spp={args.spp}' if args.spp > 0 else 'its own sampleCount'}; "
           f"references' noise {noise:.6f}, trimmed {noise_trimmed:.6f}")
     print(f"{'run':14} {'passes':>6} {'s':>5} {'beams':>7} {'radius':>7} {'relMSE':>9} "
           f"{'-noise':>9} {'trimmed':>9} {'-noise':>9}")
-    scene = haze.load(args.scene, defines={"res": args.res, "spp": args.spp})
+    defines = {"res": args.res, **({"spp": args.spp} if args.spp > 0 else {})}
+    scene = haze.load(args.scene, defines=defines)
     for run in args.runs:
         label, estimate, *rest = run.split(":")
         params = {"volumeEstimate": estimate}

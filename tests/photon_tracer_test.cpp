@@ -331,5 +331,37 @@ TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
   EXPECT_LT(a.emittedPaths, 200000u);
 }
 
+// Once only the caustic map is filling, paths end at their first diffuse or medium
+// scattering (endUselessPaths): the maps are the same photon for photon, from fewer rays.
+TEST(PhotonTracer, EndingUselessPathsLeavesTheMapsAsTheyWere) {
+  auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
+  const Scene& scene = *loaded;
+  PhotonTracerSettings st;
+  st.wanted = {300, 3000, 300};
+  st.seed = 4;
+  PhotonTracingResult res[2];
+  uint64_t rays[2];
+  for (int end = 0; end < 2; ++end) {
+    st.endUselessPaths = end == 1;
+    const uint64_t before = scene.accel.raysTraced();
+    res[end] = tracePhotons(scene, st);
+    rays[end] = scene.accel.raysTraced() - before;
+  }
+  const PhotonTracingResult &a = res[0], &b = res[1];
+  for (int m = 0; m < kMapKinds; ++m) {
+    ASSERT_EQ(a.maps[m].size(), b.maps[m].size()) << mapName(m);
+    ASSERT_GE(a.maps[m].size(), st.wanted[m]) << mapName(m);
+    ASSERT_EQ(a.paths[m], b.paths[m]) << mapName(m);
+    EXPECT_EQ(
+        std::memcmp(a.maps[m].photons().data(), b.maps[m].photons().data(), a.maps[m].bytes()), 0)
+        << mapName(m);
+  }
+  EXPECT_EQ(a.emittedPaths, b.emittedPaths);
+  // The glass sphere's map fills last, from many more paths than the others: a third of
+  // the rays are saved (seed 4: 95810 against 141263).
+  EXPECT_GT(a.paths[kCausticMap], 4 * std::max(a.paths[kGlobalMap], a.paths[kVolumeMap]));
+  EXPECT_LT(double(rays[1]), 0.8 * double(rays[0])) << rays[1] << " of " << rays[0];
+}
+
 }  // namespace
 }  // namespace haze

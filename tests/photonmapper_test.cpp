@@ -325,6 +325,32 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
   EXPECT_LT(std::abs(rel(sphere)), 4 * sigma(sphere) + 0.02);
 }
 
+// The samples a pass (passSamples): all those asked for (--spp, else the sampleCount) in
+// one pass unless timed, 4 a pass under --time; both cut to the largest divisor of the
+// samples asked for, so the passes render exactly those.
+TEST(PhotonMapper, PassSamplesFollowTheBudgetAndDivideTheSamplesAskedFor) {
+  auto scene =
+      loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"spp", "64"}});
+  auto perPass = [&](int passSamples, int spp, double time) {
+    auto pm = photonMapper([&](PhotonMapperSettings& s) { s.passSamples = passSamples; });
+    RenderOptions opt;
+    opt.spp = spp;
+    opt.timeLimit = time;
+    return std::pair{samplesPerPass(*scene, *pm, opt), plannedPasses(*scene, *pm, opt)};
+  };
+  using P = std::pair<int, int64_t>;
+  EXPECT_EQ(perPass(0, -1, -1), P(64, 1));  // the scene's sampleCount, one pass
+  EXPECT_EQ(perPass(0, 6, -1), P(6, 1));    // --spp 6, one pass
+  EXPECT_EQ(perPass(0, -1, 60), P(PhotonMapperSettings::kTimedPassSamples, -1));
+  EXPECT_EQ(perPass(0, 6, 60), P(3, 2));  // timed, at most 6: 4 does not divide 6
+  EXPECT_EQ(perPass(0, 1, 60), P(1, 1));  // (as a scene of sampleCount 1 under --time)
+  EXPECT_EQ(perPass(4, -1, -1), P(4, 16));
+  EXPECT_EQ(perPass(4, 7, -1), P(1, 7));
+  EXPECT_EQ(perPass(100, 6, -1), P(6, 1));
+  EXPECT_EQ(perPass(16, -1, 60), P(16, -1));
+  EXPECT_EQ(perPass(3, -1, 60), P(2, -1));  // the largest divisor of 64 up to 3
+}
+
 TEST(PhotonMapper, ImageIsIdenticalForAnyThreadCount) {
   auto scene =
       loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {{"res", "16"}});

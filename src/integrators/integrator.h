@@ -26,10 +26,11 @@ inline uint64_t pixelSampleIndex(uint64_t seed, uint64_t pixel, uint64_t s) {
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  // Samples per pixel one pass renders, given the samples per pixel asked for (the
-  // scene's or --spp); a pass is the unit --time counts in.
-  virtual int samplesPerPass(const Scene& scene, int spp) const {
-    (void)scene, (void)spp;
+  // Samples per pixel one pass renders; a pass is the unit --time counts in. spp is the
+  // samples per pixel asked for (--spp, else the scene's sampleCount); timed: a --time
+  // budget ends the render (then without --spp the sampleCount is no target).
+  virtual int samplesPerPass(const Scene& scene, int spp, bool timed) const {
+    (void)scene, (void)spp, (void)timed;
     return 1;
   }
   // Called before each pass (e.g. to trace the pass's photons); pass counts from 0.

@@ -31,7 +31,8 @@ std::string duration(double s) {
 }  // namespace
 
 int samplesPerPass(const Scene& scene, const Integrator& integrator, const RenderOptions& opt) {
-  return std::max(1, integrator.samplesPerPass(scene, opt.spp > 0 ? opt.spp : scene.sampleCount));
+  return std::max(1, integrator.samplesPerPass(scene, opt.spp > 0 ? opt.spp : scene.sampleCount,
+                                               opt.timeLimit >= 0));
 }
 
 int64_t plannedPasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt) {

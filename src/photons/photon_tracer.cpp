@@ -87,7 +87,14 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   constexpr int kMaxEvents = 1 << 16;  // a cap against endless paths, counted if reached
   out.guardHit = false;
   int guard = 0;
-  for (; guard < kMaxEvents; ++guard) {
+  // A path ends once no map still filling could take another of its photons: with only
+  // the caustic map filling (the others full, no beams), once it scattered anywhere but
+  // off a specular surface. Storing draws no random numbers, so what it stored is the same.
+  auto canStoreMore = [&] {
+    return !settings.endUselessPaths || wantGlobal || wantVolume || wantBeams ||
+           (wantCaustic && allSpecular);
+  };
+  for (; guard < kMaxEvents && canStoreMore(); ++guard) {
     SurfaceHit hit;
     bool found = scene_.intersect(ray, hit);
     float tMax = found ? hit.t : kInfinity;

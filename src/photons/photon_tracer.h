@@ -44,6 +44,9 @@ struct PhotonTracerSettings {
   std::optional<std::chrono::steady_clock::time_point> deadline;
   // Members tracing these paths together (photon_exchange.h); none: this process alone.
   PhotonExchange* exchange = nullptr;
+  // End a path once nothing it could still store is wanted (the maps are the same either
+  // way; tests compare with false, which traces every path to its end).
+  bool endUselessPaths = true;
 };
 
 struct PhotonTracingResult {

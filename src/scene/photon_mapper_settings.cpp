@@ -101,6 +101,14 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "haze: the beam query's structure: haze's 4-wide BVH over the photon spheres, or "
                 "Embree's ray-facing discs",
                 {"bvh", "embree"}),
+      numberRow("passSamples", &S::passSamples,
+                "haze: samples per pixel a pass renders, each pass with photons traced anew (the "
+                "largest divisor of the samples asked for, --spp or the sampleCount, up to this, "
+                "so that the passes render exactly those); automatic: 4 in a timed render "
+                "(--time), whose error at 60 s was 1.06 to 2.0 times lower than with the "
+                "shipped scenes' own 64 a pass (docs/results.md), else all the samples asked for "
+                "in one pass, as Mitsuba's photonmapper",
+                0, kSamples, false, "automatic"),
   };
   return rows;
 }

@@ -31,6 +31,9 @@ struct PhotonMapperSettings {
   std::string volumeKernel = "constant";
   float alpha = 0.5f;
   std::string beamQuery = "bvh";
+  int passSamples = 0;
+  // passSamples' automatic value in a timed render (--time).
+  static constexpr int kTimedPassSamples = 4;
 
   static const std::vector<SettingRow<PhotonMapperSettings>>& table();
   // Every row read from props, then the checks across settings (props.fail on a bad

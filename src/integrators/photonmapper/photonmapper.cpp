@@ -48,7 +48,16 @@ std::vector<std::pair<std::string, double>> PhotonMapperIntegrator::statistics()
   return out;
 }
 
-int PhotonMapperIntegrator::samplesPerPass(const Scene&, int spp) const { return spp; }
+int PhotonMapperIntegrator::samplesPerPass(const Scene&, int spp, bool timed) const {
+  int n = settings_.passSamples > 0 ? settings_.passSamples
+          : timed                   ? PhotonMapperSettings::kTimedPassSamples
+                                    : spp;
+  // The largest divisor of spp up to n: the passes render exactly the samples asked for
+  // (and a timed render of a scene of sampleCount 1 keeps 1 a pass).
+  n = std::clamp(n, 1, spp);
+  while (spp % n != 0) --n;
+  return n;
+}
 
 uint64_t PhotonMapperIntegrator::memoryEstimate(const Scene& scene) const {
   const uint64_t volume = scene.media.empty() ? 0 : wanted_[kVolumeMap];

@@ -18,7 +18,7 @@ class PhotonMapperIntegrator final : public Integrator {
   // Settings filled directly (tests); throws std::invalid_argument on an inconsistent set.
   explicit PhotonMapperIntegrator(const PhotonMapperSettings& settings);
   // A pass renders every sample of the image with one photon set.
-  int samplesPerPass(const Scene& scene, int spp) const override;
+  int samplesPerPass(const Scene& scene, int spp, bool timed) const override;
   void beginPass(const Scene& scene, int pass, uint64_t seed) override;
   Color Li(const Scene& scene, const Ray& ray, Rng& rng, uint64_t sampleIndex) const override;
   std::string name() const override { return "photonmapper"; }
