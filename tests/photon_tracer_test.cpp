@@ -299,6 +299,18 @@ TEST(PhotonTracer, SampledDirectLeavesOutExactlyTheUnscatteredPhotons) {
   EXPECT_GT(dropped, 100u);
 }
 
+// Every map of a and b holds the same photons, byte for byte, from as many paths.
+void expectSameMaps(const PhotonTracingResult& a, const PhotonTracingResult& b) {
+  for (int m = 0; m < kMapKinds; ++m) {
+    ASSERT_EQ(a.maps[m].size(), b.maps[m].size()) << mapName(m);
+    ASSERT_EQ(a.paths[m], b.paths[m]) << mapName(m);
+    if (a.maps[m].empty()) continue;
+    EXPECT_EQ(
+        std::memcmp(a.maps[m].photons().data(), b.maps[m].photons().data(), a.maps[m].bytes()), 0)
+        << mapName(m);
+  }
+}
+
 TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
   auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {});
   const Scene& scene = *loaded;
@@ -314,14 +326,7 @@ TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
     tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
     b = tracePhotons(scene, st);
   }
-  for (int m = 0; m < kMapKinds; ++m) {
-    ASSERT_EQ(a.maps[m].size(), b.maps[m].size()) << mapName(m);
-    ASSERT_EQ(a.paths[m], b.paths[m]);
-    if (a.maps[m].empty()) continue;
-    EXPECT_EQ(
-        std::memcmp(a.maps[m].photons().data(), b.maps[m].photons().data(), a.maps[m].bytes()), 0)
-        << mapName(m);
-  }
+  expectSameMaps(a, b);
   EXPECT_GE(a.maps[kGlobalMap].size(), 20000u);
   EXPECT_GE(a.maps[kVolumeMap].size(), 30000u);
   // The Cornell box has no specular surface: the caustic map stays empty and tracing
@@ -348,14 +353,8 @@ TEST(PhotonTracer, EndingUselessPathsLeavesTheMapsAsTheyWere) {
     rays[end] = scene.accel.raysTraced() - before;
   }
   const PhotonTracingResult &a = res[0], &b = res[1];
-  for (int m = 0; m < kMapKinds; ++m) {
-    ASSERT_EQ(a.maps[m].size(), b.maps[m].size()) << mapName(m);
-    ASSERT_GE(a.maps[m].size(), st.wanted[m]) << mapName(m);
-    ASSERT_EQ(a.paths[m], b.paths[m]) << mapName(m);
-    EXPECT_EQ(
-        std::memcmp(a.maps[m].photons().data(), b.maps[m].photons().data(), a.maps[m].bytes()), 0)
-        << mapName(m);
-  }
+  expectSameMaps(a, b);
+  for (int m = 0; m < kMapKinds; ++m) EXPECT_GE(a.maps[m].size(), st.wanted[m]) << mapName(m);
   EXPECT_EQ(a.emittedPaths, b.emittedPaths);
   // The glass sphere's map fills last, from many more paths than the others: a third of
   // the rays are saved (seed 4: 95810 against 141263).
