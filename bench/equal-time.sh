@@ -12,7 +12,7 @@
 # (tracing, kd-trees, radii and query structure, camera rays; issue 19).
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP / BEAMS_SPP (samples per
-# pixel per photon pass, default 4), MARCH_PARAMS / BEAM_PARAMS / BEAMS_PARAMS (extra
+# pixel per photon pass, default 4: -D spp and -P passSamples), MARCH_PARAMS / BEAM_PARAMS / BEAMS_PARAMS (extra
 # "-P name=value" arguments), NO_BEAMS (set: leave photon beams out), THREADS,
 # NO_VOLPATH (set: leave volpath out), REF_ONLY (set: only make sure the references
 # exist), HAZE (the binary, default build/haze), REF_A and REF_B (two images to use as
@@ -59,15 +59,15 @@ run() {  # label, then haze render arguments
     "$(json out/eq-diff.json relMSE) ${photons:--}"
 }
 # shellcheck disable=SC2086
-march=$(run march --integrator photonmapper -D spp="${MARCH_SPP:-4}" -P volumeEstimate=march \
-  ${MARCH_PARAMS:-})
+march=$(run march --integrator photonmapper -D spp="${MARCH_SPP:-4}" \
+  -P passSamples="${MARCH_SPP:-4}" -P volumeEstimate=march ${MARCH_PARAMS:-})
 # shellcheck disable=SC2086
-beam=$(run beam --integrator photonmapper -D spp="${BEAM_SPP:-4}" -P volumeEstimate=beam \
-  ${BEAM_PARAMS:-})
+beam=$(run beam --integrator photonmapper -D spp="${BEAM_SPP:-4}" \
+  -P passSamples="${BEAM_SPP:-4}" -P volumeEstimate=beam ${BEAM_PARAMS:-})
 beams=
 # shellcheck disable=SC2086
 [ -z "${NO_BEAMS:-}" ] && beams=$(run beams --integrator photonmapper -D spp="${BEAMS_SPP:-4}" \
-  -P volumeEstimate=beams ${BEAMS_PARAMS:-})
+  -P passSamples="${BEAMS_SPP:-4}" -P volumeEstimate=beams ${BEAMS_PARAMS:-})
 vp=
 [ -z "${NO_VOLPATH:-}" ] && vp=$(run volpath --integrator volpath)
 marchRel=$(echo "$march" | cut -d' ' -f5)
