@@ -12,9 +12,9 @@
 # (tracing, kd-trees, radii and query structure, camera rays; issue 19).
 #
 # Environment: REF_SPP (default 16384), MARCH_SPP / BEAM_SPP / BEAMS_SPP (samples per
-# pixel per photon pass, default 4: -D spp and -P passSamples), MARCH_PARAMS / BEAM_PARAMS / BEAMS_PARAMS (extra
-# "-P name=value" arguments), NO_BEAMS (set: leave photon beams out), THREADS,
-# NO_VOLPATH (set: leave volpath out), REF_ONLY (set: only make sure the references
+# pixel per photon pass, default 4: -D spp and -P passSamples), MARCH_PARAMS /
+# BEAM_PARAMS / BEAMS_PARAMS (extra "-P name=value" arguments), NO_BEAMS (set: leave
+# photon beams out), THREADS, NO_VOLPATH (set: leave volpath out), REF_ONLY (set: only make sure the references
 # exist), HAZE (the binary, default build/haze), REF_A and REF_B (two images to use as
 # the references instead of volpath's, e.g. long progressive-beams renders where volpath
 # does not converge). Besides the table, out/eq-NAME-SECONDS.tsv holds the same figures and the

@@ -17,7 +17,7 @@ class PhotonMapperIntegrator final : public Integrator {
   explicit PhotonMapperIntegrator(const Properties& props);
   // Settings filled directly (tests); throws std::invalid_argument on an inconsistent set.
   explicit PhotonMapperIntegrator(const PhotonMapperSettings& settings);
-  // A pass renders every sample of the image with one photon set.
+  // A pass renders passSamples samples per pixel (settings table) with one photon set.
   int samplesPerPass(const Scene& scene, int spp, bool timed) const override;
   void beginPass(const Scene& scene, int pass, uint64_t seed) override;
   Color Li(const Scene& scene, const Ray& ray, Rng& rng, uint64_t sampleIndex) const override;
