@@ -19,9 +19,14 @@ namespace {
 
 struct Beams {
   PhotonMap map;
-  std::vector<DiscPhoton> packed;  // the map's photons as the estimate keeps them
+  std::vector<DiscPhoton> packed;  // the map's photons as the estimate keeps them, in
+                                   // the map's order until build() puts them in the query's
   std::vector<float> radii;
   std::unique_ptr<DiscQuery> query;
+  void build(const std::vector<Vec3>& centers) {
+    query->build(centers, radii);
+    packed = inQueryOrder(*query, packed);
+  }
 };
 
 Beams makeBeams(std::vector<Photon> photons, std::vector<float> radii, bool bvh) {
@@ -45,7 +50,7 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
   const float r = 0.3f;
   Beams b = makeBeams({Photon(Vec3(0.0f), Vec3(0, 0, 1), Color(1.0f), 0)}, {}, false);
   b.radii = {r};
-  b.query->build({Vec3(0.0f)}, b.radii);
+  b.build({Vec3(0.0f)});
   HomogeneousMedium clear(Color(0.0f), Color(0.0f));
   std::vector<DiscHit> scratch;
   Rng rng(1);
@@ -151,7 +156,7 @@ TEST(BeamEstimate, AgreesWithMarchOnAUniformPhotonDensity) {
   b.radii = adaptiveRadii(b.map, k, kInfinity, 1.0f);
   std::vector<Vec3> centers;
   for (const Photon& p : b.map.photons()) centers.push_back(p.p);
-  b.query->build(centers, b.radii);
+  b.build(centers);
   HomogeneousMedium clear(Color(0.0f), Color(0.0f));
   IsotropicPhase iso;
   const float len = 0.5f;

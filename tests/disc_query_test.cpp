@@ -163,11 +163,13 @@ void checkQuery(const DiscQuery& q, const Photons& p, const Ray& ray, Segment s,
   const size_t n = p.centers.size();
   // -1: no hit; 0: hit; position in `out` + 1 where returned.
   std::vector<int> seen(n, 0);
+  const std::span<const uint32_t> order = q.order();
   for (size_t k = 0; k < out.size(); ++k) {
-    const DiscHit& h = out[k];
-    ASSERT_LT(h.index, n) << what;
-    ASSERT_EQ(seen[h.index], 0) << what << ": photon " << h.index << " returned twice";
-    seen[h.index] = int(k) + 1;
+    ASSERT_LT(out[k].index, order.size()) << what;
+    const uint32_t i = order[out[k].index];
+    ASSERT_LT(i, n) << what;
+    ASSERT_EQ(seen[i], 0) << what << ": photon " << i << " returned twice";
+    seen[i] = int(k) + 1;
   }
   for (size_t i = 0; i < n; ++i) {
     const Vec3& c = p.centers[i];
@@ -242,6 +244,23 @@ TEST_P(DiscQueryTest, Clustered) {
   checkSet(*q, p, 103, 150, "clustered");
 }
 
+// Every photon has one position in the structure's order (padding, if any, at the end).
+TEST_P(DiscQueryTest, OrderNamesEveryPhotonOnce) {
+  std::unique_ptr<DiscQuery> q = make();
+  Photons p = clusteredPhotons();
+  q->build(p.centers, p.radii);
+  const std::span<const uint32_t> order = q->order();
+  const size_t n = p.centers.size();
+  ASSERT_GE(order.size(), n);
+  ASSERT_LT(order.size(), n + 8);
+  std::vector<int> count(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_LT(order[i], n);
+    ++count[order[i]];
+  }
+  EXPECT_EQ(std::count(count.begin(), count.end(), 1), ptrdiff_t(n));
+}
+
 TEST_P(DiscQueryTest, Degenerate) {
   std::unique_ptr<DiscQuery> q = make();
   Photons p = degeneratePhotons();
@@ -269,7 +288,7 @@ TEST_P(DiscQueryTest, SingleSphere) {
     return out.size();
   };
   ASSERT_EQ(query(Vec3(0, 0.5f, 0.625f), Vec3(1, 0, 0), 0.0f, kInfinity), 1u);
-  EXPECT_EQ(out[0].index, 0u);
+  EXPECT_EQ(q->order()[out[0].index], 0u);
   EXPECT_FLOAT_EQ(out[0].t, 0.5f);
   EXPECT_FLOAT_EQ(out[0].d2, 0.015625f);
   EXPECT_EQ(query(Vec3(0, 0.5f, 0.875f), Vec3(1, 0, 0), 0.0f, kInfinity), 0u);   // passes by
@@ -316,7 +335,7 @@ TEST_P(DiscQueryTest, AlongAxisThroughCentres) {
         std::vector<int> steps;
         for (const DiscHit& h : out) {
           EXPECT_LT(h.d2, 1e-10f);
-          Vec3 c = p.centers[h.index];
+          Vec3 c = p.centers[q->order()[h.index]];
           EXPECT_NEAR(h.t, dot(c - ray.o, ray.d), 1e-5f);
           steps.push_back(int(std::lround((h.t - 1.0f) / 0.05f)));
         }

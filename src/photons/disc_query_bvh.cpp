@@ -17,7 +17,7 @@
 //
 // Layout: nodes of 128 bytes (the six bounds of four children, SoA, and four child
 // references); leaves are packets of four spheres (x[4], y[4], z[4], r2[4], 64 bytes),
-// the photons' original indices in a parallel array. Large arrays ask for transparent
+// the photons' original indices in a parallel array (order()). Large arrays ask for transparent
 // huge pages (fewer TLB misses in the query, far fewer page faults in the build).
 //
 // The query is branch-free where it can be: hit children are appended to the node stack
@@ -392,6 +392,9 @@ class BvhDiscQuery final : public DiscQuery {
 
   void query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const override;
 
+  // Leaf order: position 4i + j is lane j of leaf i (padding lanes name photon 0).
+  std::span<const uint32_t> order() const override { return {indices_.data(), indices_.size()}; }
+
   size_t bytes() const override {
     return nodes_.size() * sizeof(Node4) + packets_.size() * sizeof(Packet) +
            indices_.size() * sizeof(uint32_t);
@@ -405,18 +408,16 @@ class BvhDiscQuery final : public DiscQuery {
   uint32_t root_ = kLeaf;  // node 0, or leaf 0 when there is a single packet
 };
 
-// Hits collect in a local buffer by masked stores, with the spheres' positions in leaf
-// order; flush() maps those to the photons' indices and appends them to `out`.
+// Hits collect in a local buffer by masked stores, named by the spheres' positions in
+// leaf order (order()); flush() appends them to `out`.
 struct HitBuffer {
   static constexpr int kSize = 512;
-  HitBuffer(std::vector<DiscHit>& o, const uint32_t* ix) : out(o), indices(ix) {}
+  explicit HitBuffer(std::vector<DiscHit>& o) : out(o) {}
   DiscHit hits[kSize];
   int n = 0;
   std::vector<DiscHit>& out;
-  const uint32_t* indices;
 
   void flush() {
-    for (int i = 0; i < n; ++i) hits[i].index = indices[hits[i].index];
     out.insert(out.end(), hits, hits + n);
     n = 0;
   }
@@ -478,7 +479,7 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   const Node4* nodes = nodes_.data();
   const Packet* packets = packets_.data();
 
-  HitBuffer hb(out, indices_.data());
+  HitBuffer hb(out);
   uint32_t leaves[kBatch + 4];
   int nl = 0;
   // Nodes pass from the stack through a ring of kLookahead prefetched ones, so that the

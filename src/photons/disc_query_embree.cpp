@@ -66,6 +66,8 @@ class EmbreeDiscQuery final : public DiscQuery {
       v[4 * i + 3] = radii[i];
     }
     spheres_ = v;
+    order_.resize(count_);
+    for (size_t i = 0; i < count_; ++i) order_[i] = uint32_t(i);
     rtcSetGeometryIntersectFilterFunction(g, recordHit);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene_, g);
@@ -103,6 +105,9 @@ class EmbreeDiscQuery final : public DiscQuery {
     rtcIntersect1(scene_, &c.ctx, &rh);
   }
 
+  // Hits name the photons by their index (Embree's primitive IDs).
+  std::span<const uint32_t> order() const override { return order_; }
+
   // Embree does not report its BVH's size; the vertex buffer is 16 bytes per photon and
   // its BVH over points is of the same order.
   size_t bytes() const override { return count_ * 16; }
@@ -115,11 +120,13 @@ class EmbreeDiscQuery final : public DiscQuery {
     scene_ = nullptr;
     device_ = nullptr;
     spheres_ = nullptr;
+    order_ = {};
   }
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   const float* spheres_ = nullptr;
   size_t count_ = 0;
+  std::vector<uint32_t> order_;
   float maxRadius_ = 0;
 };
 

@@ -58,8 +58,9 @@ std::vector<DiscPhoton> packDiscPhotons(const PhotonMap& map, uint64_t seed);
 // Jensen 2008, eq. 24, with DESIGN.md's power convention in which Phi_p holds
 // sigma_s / sigma_t already):
 //   L_m ~= sum_p Tr(x, x(t_p)) p(w, w_p) Phi_p K2(d_p, r_p)
-// over the photons whose disc the segment crosses; query was built from the photons
-// in order with their radii (DiscHit::r2). Kernels normalised over the disc: constant
+// over the photons whose disc the segment crosses; query was built from the photons'
+// centres and radii (DiscHit::r2), and `photons` are in the query's order
+// (inQueryOrder). Kernels normalised over the disc: constant
 // 1 / (pi r^2), biweight 3 / (pi r^2) (1 - d^2 / r^2)^2. Tr is the closed form in a
 // homogeneous medium, else the medium's (unbiased, stochastic) estimate per photon,
 // drawing on rng.

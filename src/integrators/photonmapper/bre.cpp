@@ -37,14 +37,17 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
     query_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
     query_->build(centers, radii);
-    // The radii stay in the structure's leaves; power and direction, packed, here.
-    photons_ = packDiscPhotons(map, mixSeed(0xd15c, uint64_t(pass.pass)));
+    // The radii stay in the structure's leaves; power and direction, packed, here, in
+    // the structure's order (a leaf's photons side by side).
+    photons_ = inQueryOrder(*query_, packDiscPhotons(map, mixSeed(0xd15c, uint64_t(pass.pass))));
+    count_ = map.size();
     buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void release() override {
     query_.reset();
     photons_ = {};
+    count_ = 0;
   }
 
   Color inscattered(const Ray& ray, float tMax, const Medium& medium, Rng& rng) const override {
@@ -56,8 +59,8 @@ class BeamRadianceEstimator final : public VolumeEstimator {
   // The photon as kept (8 bytes here, with the structure's 16-byte leaf entry: 24) and
   // the rest of the structure (nodes and the leaves' photon indices).
   double bytesPerPhoton() const override {
-    return query_ && !photons_.empty()
-               ? double(query_->bytes()) / double(photons_.size()) + double(sizeof(DiscPhoton))
+    return query_ && count_ > 0
+               ? double(query_->bytes() + photons_.size() * sizeof(DiscPhoton)) / double(count_)
                : 0.0;
   }
   // The packed photon (8) and the BVH over the volume photons (about 31 bytes per photon
@@ -72,7 +75,8 @@ class BeamRadianceEstimator final : public VolumeEstimator {
  private:
   PhotonMapperSettings settings_;
   BeamKernel kernel_;
-  std::vector<DiscPhoton> photons_;  // in the map's order
+  std::vector<DiscPhoton> photons_;  // in query_'s order
+  size_t count_ = 0;                 // the volume photons
   std::unique_ptr<DiscQuery> query_;
   double buildSeconds_ = 0;
 };
