@@ -15,10 +15,11 @@
 // measurements this answers the query faster than binned SAH, and leaves of four faster
 // than leaves of eight: with the adaptive radius the boxes are dominated by the radii.
 //
-// Layout: nodes of 128 bytes (the six bounds of four children, SoA, and four child
-// references); leaves are packets of four spheres (x[4], y[4], z[4], r2[4], 64 bytes),
-// the photons' original indices in a parallel array (order()). Large arrays ask for transparent
-// huge pages (fewer TLB misses in the query, far fewer page faults in the build).
+// Layout: nodes of 64 bytes, one cache line (the node's box, its four children's boxes
+// in 8-bit quanta of it, and four child references); leaves are packets of four spheres (x[4],
+// y[4], z[4], r2[4], 64 bytes), the photons' original indices in a parallel array (order()). Large
+// arrays ask for transparent huge pages (fewer TLB misses in the query, far fewer page faults in
+// the build).
 //
 // The query is branch-free where it can be: hit children are appended to the node stack
 // or to a batch of leaves by masked stores, nodes pass through a ring of prefetched ones
@@ -53,13 +54,19 @@ using namespace float4;  // NOLINT: the query is written in these operations
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // ---- The hierarchy ----------------------------------------------------------------
-// Bounds of four children: b[0] lo x, b[1] hi x, b[2] lo y, b[3] hi y, b[4] lo z,
-// b[5] hi z. An empty slot has lo = +inf, hi = -inf, which no ray meets.
+// A node of four children in one cache line: the children's boxes quantised to 8 bits a
+// plane within the node's own box (the compressed wide BVH of Ylitie, Karras & Laine
+// 2017, "Efficient Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", there
+// with 8 children). Plane j of axis a is at lo[a] + q * scale[a] with q in 0 .. 255,
+// rounded outward, so each child's box holds its spheres. q[0] lo x, q[1] hi x, q[2] lo y,
+// q[3] hi y, q[4] lo z, q[5] hi z. An empty slot has child reference 0 (node 0 is the
+// root, no one's child).
 struct alignas(64) Node4 {
-  float b[6][4];
+  float lo[3], scale[3];
+  uint8_t q[6][4];
   uint32_t child[4];
 };
-static_assert(sizeof(Node4) == 128);
+static_assert(sizeof(Node4) == 64);
 
 constexpr uint32_t kPacket = 4;  // spheres per leaf
 // A child reference: a node index, or kLeaf | leaf index.
@@ -222,27 +229,27 @@ class Builder {
 
     Node4& nd = nodes_[index];
     uint32_t next = index + 1, first[4] = {};
+    alignas(16) float lo[4][4], hi[4][4];  // the children's boxes, widened
     for (int i = 0; i < 4; ++i) {
-      alignas(16) float lo[4] = {kInf, kInf, kInf, kInf}, hi[4] = {-kInf, -kInf, -kInf, -kInf};
       nd.child[i] = 0;
-      if (i < k) {
-        store4(lo, kids[i].rb.box.lo);
-        store4(hi, kids[i].rb.box.hi);
-        if (kids[i].size() <= kPacket) {
-          nd.child[i] = kLeaf | kids[i].begin / kPacket;
-        } else {
-          nd.child[i] = first[i] = next;
-          next += count_.at(packetsOf(kids[i].size()));
-        }
-      }
+      if (i >= k) continue;
+      store4(lo[i], kids[i].rb.box.lo);
+      store4(hi[i], kids[i].rb.box.hi);
       for (int a = 0; a < 3; ++a) {
         // Widened by a few ulps, so that rounding in the slab test never culls a sphere
         // the exact test accepts.
-        float pad = i < k ? std::max(std::abs(lo[a]), std::abs(hi[a])) * 1e-6f : 0.0f;
-        nd.b[2 * a][i] = lo[a] - pad;
-        nd.b[2 * a + 1][i] = hi[a] + pad;
+        const float pad = std::max(std::abs(lo[i][a]), std::abs(hi[i][a])) * 1e-6f;
+        lo[i][a] -= pad;
+        hi[i][a] += pad;
+      }
+      if (kids[i].size() <= kPacket) {
+        nd.child[i] = kLeaf | kids[i].begin / kPacket;
+      } else {
+        nd.child[i] = first[i] = next;
+        next += count_.at(packetsOf(kids[i].size()));
       }
     }
+    quantise(nd, lo, hi, k);
     auto child = [&](int i) {
       if (kids[i].size() > kPacket) build(first[i], kids[i]);
     };
@@ -256,6 +263,38 @@ class Builder {
                            });
     } else {
       for (int i = 0; i < k; ++i) child(i);
+    }
+  }
+
+  // The node's box and its children's planes in quanta of it, rounded outward (an empty
+  // slot gets the inverted box 255 .. 0, and child 0 besides).
+  static void quantise(Node4& nd, const float (*lo)[4], const float (*hi)[4], int k) {
+    for (int a = 0; a < 3; ++a) {
+      float l = kInf, h = -kInf;
+      for (int i = 0; i < k; ++i) {
+        l = std::min(l, lo[i][a]);
+        h = std::max(h, hi[i][a]);
+      }
+      // A scale (about the smallest) with l + 255 scale >= h in floats.
+      float s = (h - l) / 255.0f;
+      float step = std::max(s * 0x1p-23f, std::numeric_limits<float>::denorm_min());
+      for (; l + 255.0f * s < h; step *= 2.0f) s += step;
+      nd.lo[a] = l;
+      nd.scale[a] = s;
+      for (int i = 0; i < 4; ++i) {
+        int ql = 255, qh = 0;
+        if (i < k && s > 0 && std::isfinite(s)) {
+          ql = std::clamp(int(std::floor((lo[i][a] - l) / s)), 0, 255);
+          while (ql > 0 && l + float(ql) * s > lo[i][a]) --ql;
+          qh = std::clamp(int(std::ceil((hi[i][a] - l) / s)), 0, 255);
+          while (qh < 255 && l + float(qh) * s < hi[i][a]) ++qh;
+        } else if (i < k) {
+          ql = 0;  // a flat box (s = 0: every plane at l) or an unbounded one (NaN scale:
+          qh = 0;  // its tests are NaN, which the traversal ignores, so never culled)
+        }
+        nd.q[2 * a][i] = uint8_t(ql);
+        nd.q[2 * a + 1][i] = uint8_t(qh);
+      }
     }
   }
 
@@ -474,7 +513,6 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   const int farX = nearX ^ 1, farY = nearY ^ 1, farZ = nearZ ^ 1;
   const F4 ox = splat(o.x), oy = splat(o.y), oz = splat(o.z);
   const F4 dx = splat(d.x), dy = splat(d.y), dz = splat(d.z);
-  const F4 ix = splat(inv[0]), iy = splat(inv[1]), iz = splat(inv[2]);
   const F4 tLo4 = splat(tLo), tHi4 = splat(tHi), tMin4 = splat(tMin), tMax4 = splat(tMax);
   const Node4* nodes = nodes_.data();
   const Packet* packets = packets_.data();
@@ -496,17 +534,22 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   for (;;) {
     while (head != tail && nl <= kBatch - 4) {
       const Node4& nd = nodes[ring[tail++ % kLookahead]];
-      // The axis term goes first: a NaN slab (0 * inf) leaves the accumulator as it is.
-      F4 tn = max4((load4(nd.b[nearX]) - ox) * ix, tLo4);
-      F4 tf = min4((load4(nd.b[farX]) - ox) * ix, tHi4);
-      tn = max4((load4(nd.b[nearY]) - oy) * iy, tn);
-      tf = min4((load4(nd.b[farY]) - oy) * iy, tf);
-      tn = max4((load4(nd.b[nearZ]) - oz) * iz, tn);
-      tf = min4((load4(nd.b[farZ]) - oz) * iz, tf);
+      // A plane at lo + q scale is met at t = q (scale / d) + (lo - o) / d. The axis term
+      // goes first: a NaN slab (0 * inf, on an axis the ray is parallel to) leaves the
+      // accumulator as it is, which never culls a box.
+      const F4 ax = splat(nd.scale[0] * inv[0]), bx = splat((nd.lo[0] - o.x) * inv[0]);
+      const F4 ay = splat(nd.scale[1] * inv[1]), by = splat((nd.lo[1] - o.y) * inv[1]);
+      const F4 az = splat(nd.scale[2] * inv[2]), bz = splat((nd.lo[2] - o.z) * inv[2]);
+      F4 tn = max4(bytes4(nd.q[nearX]) * ax + bx, tLo4);
+      F4 tf = min4(bytes4(nd.q[farX]) * ax + bx, tHi4);
+      tn = max4(bytes4(nd.q[nearY]) * ay + by, tn);
+      tf = min4(bytes4(nd.q[farY]) * ay + by, tf);
+      tn = max4(bytes4(nd.q[nearZ]) * az + bz, tn);
+      tf = min4(bytes4(nd.q[farZ]) * az + bz, tf);
       const unsigned m = maskLe(tn, tf);
       for (int i = 0; i < 4; ++i) {
         const uint32_t c = nd.child[i];
-        const unsigned hit = (m >> i) & 1, leaf = c >> 31;
+        const unsigned hit = (m >> i) & unsigned(c != 0), leaf = c >> 31;
         stack[sp] = c;
         sp += int(hit & ~leaf);
         leaves[nl] = c;
@@ -517,7 +560,6 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
       while (head - tail < ahead && sp > 0) {
         const uint32_t r = stack[--sp];
         prefetch(nodes + r);
-        prefetch(reinterpret_cast<const char*>(nodes + r) + 64);
         ring[head++ % kLookahead] = r;
       }
     }

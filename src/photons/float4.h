@@ -1,6 +1,7 @@
 // Four floats at a time for the BVH beam query: SSE where available, otherwise a scalar
 // fallback of the same semantics.
 #pragma once
+#include <cstdint>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -26,6 +27,14 @@ inline F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
 inline F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
 inline F4 min4(F4 a, F4 b) { return {_mm_min_ps(a.v, b.v)}; }
 inline F4 max4(F4 a, F4 b) { return {_mm_max_ps(a.v, b.v)}; }
+// Four bytes as floats.
+inline F4 bytes4(const uint8_t* p) {
+  int32_t w;
+  std::memcpy(&w, p, 4);
+  const __m128i z = _mm_setzero_si128();
+  const __m128i b = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(w), z), z);
+  return {_mm_cvtepi32_ps(b)};
+}
 // Bit i set where a[i] <= b[i].
 inline unsigned maskLe(F4 a, F4 b) { return unsigned(_mm_movemask_ps(_mm_cmple_ps(a.v, b.v))); }
 // Bit i set where lo[i] <= t[i] < hi[i] and d2[i] < r2[i].
@@ -54,6 +63,9 @@ HAZE_F4_OP(operator*, a.v[i] * b.v[i])
 HAZE_F4_OP(min4, a.v[i] < b.v[i] ? a.v[i] : b.v[i])
 HAZE_F4_OP(max4, a.v[i] > b.v[i] ? a.v[i] : b.v[i])
 #undef HAZE_F4_OP
+inline F4 bytes4(const uint8_t* p) {
+  return {{float(p[0]), float(p[1]), float(p[2]), float(p[3])}};
+}
 inline unsigned maskLe(F4 a, F4 b) {
   unsigned m = 0;
   for (int i = 0; i < 4; ++i) m |= unsigned(a.v[i] <= b.v[i]) << i;
