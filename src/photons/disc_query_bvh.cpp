@@ -447,43 +447,34 @@ class BvhDiscQuery final : public DiscQuery {
   uint32_t root_ = kLeaf;  // node 0, or leaf 0 when there is a single packet
 };
 
-// Hits collect in a local buffer by masked stores, named by the spheres' positions in
-// leaf order (order()); flush() appends them to `out`.
-struct HitBuffer {
-  static constexpr int kSize = 512;
-  explicit HitBuffer(std::vector<DiscHit>& o) : out(o) {}
-  DiscHit hits[kSize];
-  int n = 0;
-  std::vector<DiscHit>& out;
+// Hits collect in a local buffer (kHitBuffer of them) by masked stores, named by the
+// spheres' positions in leaf order (order()), and go to `out` when it is nearly full.
+constexpr int kHitBuffer = 512;
 
-  void flush() {
-    out.insert(out.end(), hits, hits + n);
-    n = 0;
-  }
-  // Appends the lanes of mask m; the sphere of lane i is at position base + i.
-  void add(unsigned m, uint32_t base, F4 t, F4 d2, F4 r2) {
+// Writes the lanes of mask m at hits[n], hits[n + 1], ..., the sphere of lane i being
+// at position base + i; returns the new count. (n stays in a register: every store's
+// slot is a prefix count of the mask.)
+inline int addHits(DiscHit* hits, int n, unsigned m, uint32_t base, F4 t, F4 d2, F4 r2) {
 #if defined(__SSE2__)
-    __m128 a =
-        _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
-    __m128 b = t.v, c = d2.v, d = r2.v;
-    _MM_TRANSPOSE4_PS(a, b, c, d);
-    float* h = reinterpret_cast<float*>(hits);
-    _mm_storeu_ps(h + 4 * n, a);
-    n += int(m & 1);
-    _mm_storeu_ps(h + 4 * n, b);
-    n += int((m >> 1) & 1);
-    _mm_storeu_ps(h + 4 * n, c);
-    n += int((m >> 2) & 1);
-    _mm_storeu_ps(h + 4 * n, d);
-    n += int(m >> 3);
+  __m128 a =
+      _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
+  __m128 b = t.v, c = d2.v, d = r2.v;
+  _MM_TRANSPOSE4_PS(a, b, c, d);
+  float* h = reinterpret_cast<float*>(hits);
+  const int n1 = n + int(m & 1), n2 = n1 + int((m >> 1) & 1), n3 = n2 + int((m >> 2) & 1);
+  _mm_storeu_ps(h + 4 * n, a);
+  _mm_storeu_ps(h + 4 * n1, b);
+  _mm_storeu_ps(h + 4 * n2, c);
+  _mm_storeu_ps(h + 4 * n3, d);
+  return n3 + int(m >> 3);
 #else
-    for (int i = 0; i < 4; ++i) {
-      hits[n] = {base + uint32_t(i), t.v[i], d2.v[i], r2.v[i]};
-      n += int((m >> i) & 1);
-    }
-#endif
+  for (int i = 0; i < 4; ++i) {
+    hits[n] = {base + uint32_t(i), t.v[i], d2.v[i], r2.v[i]};
+    n += int((m >> i) & 1);
   }
-};
+  return n;
+#endif
+}
 
 // The traversal: leaves are tested in batches of about kBatch, prefetched kLeafPrefetch
 // ahead; nodes are prefetched kLookahead ahead.
@@ -517,7 +508,8 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   const Node4* nodes = nodes_.data();
   const Packet* packets = packets_.data();
 
-  HitBuffer hb(out);
+  DiscHit hits[kHitBuffer];
+  int nh = 0;
   uint32_t leaves[kBatch + 4];
   int nl = 0;
   // Nodes pass from the stack through a ring of kLookahead prefetched ones, so that the
@@ -574,13 +566,16 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
       F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
       F4 d2 = ex * ex + ey * ey + ez * ez;
       const F4 r2 = load4(pk.r2);
-      hb.add(maskHit(t, tMin4, tMax4, d2, r2), p * kPacket, t, d2, r2);
-      if (hb.n > HitBuffer::kSize - int(kPacket)) hb.flush();
+      nh = addHits(hits, nh, maskHit(t, tMin4, tMax4, d2, r2), p * kPacket, t, d2, r2);
+      if (nh > kHitBuffer - int(kPacket)) {
+        out.insert(out.end(), hits, hits + nh);
+        nh = 0;
+      }
     }
     nl = 0;
     if (!more) break;
   }
-  hb.flush();
+  out.insert(out.end(), hits, hits + nh);
 }
 
 }  // namespace
