@@ -7,19 +7,21 @@
 // sphere, which is inside every box above it; the segment [tMin, tMax] itself therefore
 // meets those boxes. Boxes and segment are widened by a few ulps against rounding only.
 //
-// The tree: splits by count, at multiples of four spheres, along the widest axis of the
-// centres (ties by index), shaped as a complete 4-ary tree but for its last branches
-// (childUnit). All leaves but the last hold four spheres, leaf i holds spheres
-// 4i .. 4i + 3 of the reordered set, and the layout (nodes in depth-first order) follows
-// from the input alone, so the structure is the same for any thread count. In haze's
-// measurements this answers the query faster than binned SAH, and leaves of four faster
-// than leaves of eight: with the adaptive radius the boxes are dominated by the radii.
+// The tree: splits by count, at multiples of kPacket (8) spheres, along the widest axis
+// of the centres (ties by index), shaped as a complete 4-ary tree but for its last
+// branches (childUnit). All leaves but the last hold kPacket spheres, leaf i holds
+// spheres 8i .. 8i + 7 of the reordered set, and the layout (nodes in depth-first order)
+// follows from the input alone, so the structure is the same for any thread count. In
+// haze's measurements this answers the query faster than binned SAH. With the adaptive
+// radius the boxes are dominated by the radii, so small leaves cull little: leaves of
+// four were faster than eight with nodes of 128 bytes, eight are faster with nodes of 64
+// (docs/results.md, issue 19).
 //
 // Layout: nodes of 64 bytes, one cache line (the node's box, its four children's boxes
-// in 8-bit quanta of it, and four child references); leaves are packets of four spheres (x[4],
-// y[4], z[4], r2[4], 64 bytes), the photons' original indices in a parallel array (order()). Large
-// arrays ask for transparent huge pages (fewer TLB misses in the query, far fewer page faults in
-// the build).
+// in 8-bit quanta of it, and four child references); leaves are packets of eight spheres
+// (x[8], y[8], z[8], r2[8], 128 bytes, tested four lanes at a time), the photons' original
+// indices in a parallel array (order()). Large arrays ask for transparent huge pages
+// (fewer TLB misses in the query, far fewer page faults in the build).
 //
 // The query is branch-free where it can be: hit children are appended to the node stack
 // or to a batch of leaves by masked stores, nodes pass through a ring of prefetched ones
@@ -68,12 +70,12 @@ struct alignas(64) Node4 {
 };
 static_assert(sizeof(Node4) == 64);
 
-constexpr uint32_t kPacket = 4;  // spheres per leaf
+constexpr uint32_t kPacket = 8;  // spheres per leaf, a multiple of 4
 // A child reference: a node index, or kLeaf | leaf index.
 constexpr uint32_t kLeaf = 0x80000000u;
 
 struct alignas(64) Packet {
-  float x[4], y[4], z[4], r2[4];  // an unused lane has r2 = -1: never hit
+  float x[kPacket], y[kPacket], z[kPacket], r2[kPacket];  // an unused lane: r2 = -1, never hit
 };
 
 // A bound on the depth: ceil(log4(packets)) <= 16.
@@ -404,7 +406,7 @@ class BvhDiscQuery final : public DiscQuery {
       builder.build(0, {0, n, builder.bounds(0, n)});
       root_ = 0;
     }
-    // Leaf i is packet i: spheres 4i .. 4i + 3 in the order the splits left them.
+    // Leaf i is packet i: spheres 8i .. 8i + 7 in the order the splits left them.
     packets_ = BigArray<Packet>(packetCount);
     indices_ = BigArray<uint32_t>(size_t(packetCount) * kPacket);
     tbb::parallel_for(tbb::blocked_range<uint32_t>(0, packetCount, 1u << 12), [&](const auto& r) {
@@ -431,7 +433,7 @@ class BvhDiscQuery final : public DiscQuery {
 
   void query(const Ray& ray, float tMin, float tMax, std::vector<DiscHit>& out) const override;
 
-  // Leaf order: position 4i + j is lane j of leaf i (padding lanes name photon 0).
+  // Leaf order: position 8i + j is lane j of leaf i (padding lanes name photon 0).
   std::span<const uint32_t> order() const override { return {indices_.data(), indices_.size()}; }
 
   size_t bytes() const override {
@@ -456,8 +458,7 @@ constexpr int kHitBuffer = 512;
 // slot is a prefix count of the mask.)
 inline int addHits(DiscHit* hits, int n, unsigned m, uint32_t base, F4 t, F4 d2, F4 r2) {
 #if defined(__SSE2__)
-  __m128 a =
-      _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
+  __m128 a = _mm_castsi128_ps(_mm_add_epi32(_mm_set1_epi32(int(base)), _mm_setr_epi32(0, 1, 2, 3)));
   __m128 b = t.v, c = d2.v, d = r2.v;
   _MM_TRANSPOSE4_PS(a, b, c, d);
   float* h = reinterpret_cast<float*>(hits);
@@ -481,6 +482,45 @@ inline int addHits(DiscHit* hits, int n, unsigned m, uint32_t base, F4 t, F4 d2,
 constexpr int kBatch = 64;
 constexpr int kLeafPrefetch = 16;
 constexpr unsigned kLookahead = 32;
+
+// What a batch of leaf tests needs of the ray.
+struct LeafRay {
+  float o[3], d[3], tMin, tMax;
+};
+
+// Tests the leaves leaves[0, nl) (references, kLeaf set), kLeafPrefetch ahead, appending
+// hits to hits[nh, ...) and moving them to `out` when the buffer is nearly full; returns
+// the new count. Four lanes at a time (SSE or the scalar fallback).
+int testLeaves(const Packet* packets, const uint32_t* leaves, int nl, const LeafRay& r,
+               DiscHit* hits, int nh, std::vector<DiscHit>& out) {
+  const F4 ox = splat(r.o[0]), oy = splat(r.o[1]), oz = splat(r.o[2]);
+  const F4 dx = splat(r.d[0]), dy = splat(r.d[1]), dz = splat(r.d[2]);
+  const F4 tMin4 = splat(r.tMin), tMax4 = splat(r.tMax);
+  auto prefetchLeaf = [&](uint32_t ref) {
+    const char* a = reinterpret_cast<const char*>(packets + (ref & ~kLeaf));
+    for (size_t b = 0; b < sizeof(Packet); b += 64) prefetch(a + b);
+  };
+  for (int l = 0; l < std::min(nl, kLeafPrefetch); ++l) prefetchLeaf(leaves[l]);
+  for (int l = 0; l < nl; ++l) {
+    if (l + kLeafPrefetch < nl) prefetchLeaf(leaves[l + kLeafPrefetch]);
+    const uint32_t p = leaves[l] & ~kLeaf;
+    const Packet& pk = packets[p];
+    for (uint32_t g = 0; g < kPacket; g += 4) {
+      F4 vx = load4(pk.x + g) - ox, vy = load4(pk.y + g) - oy, vz = load4(pk.z + g) - oz;
+      F4 t = vx * dx + vy * dy + vz * dz;
+      F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
+      F4 d2 = ex * ex + ey * ey + ez * ez;
+      const F4 r2 = load4(pk.r2 + g);
+      nh = addHits(hits, nh, maskHit(t, tMin4, tMax4, d2, r2), p * kPacket + g, t, d2, r2);
+    }
+    if (nh > kHitBuffer - int(kPacket)) {
+      out.insert(out.end(), hits, hits + nh);
+      nh = 0;
+    }
+  }
+  return nh;
+}
+
 // The stack's bound. While sp < kStackGuard the ring is refilled to kLookahead, else only
 // when it is empty, which is a depth-first traversal. Each node processed pushes at
 // most four references, so sp < kStackGuard + 4 when it turns depth first; the ring's
@@ -502,9 +542,8 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
                         1.0f / (d.z == 0 ? 0.0f : d.z)};
   const int nearX = inv[0] < 0, nearY = 2 + (inv[1] < 0), nearZ = 4 + (inv[2] < 0);
   const int farX = nearX ^ 1, farY = nearY ^ 1, farZ = nearZ ^ 1;
-  const F4 ox = splat(o.x), oy = splat(o.y), oz = splat(o.z);
-  const F4 dx = splat(d.x), dy = splat(d.y), dz = splat(d.z);
-  const F4 tLo4 = splat(tLo), tHi4 = splat(tHi), tMin4 = splat(tMin), tMax4 = splat(tMax);
+  const F4 tLo4 = splat(tLo), tHi4 = splat(tHi);
+  const LeafRay lr{{o.x, o.y, o.z}, {d.x, d.y, d.z}, tMin, tMax};
   const Node4* nodes = nodes_.data();
   const Packet* packets = packets_.data();
 
@@ -556,22 +595,7 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
       }
     }
     const bool more = head != tail;
-    for (int l = 0; l < std::min(nl, kLeafPrefetch); ++l) prefetch(packets + (leaves[l] & ~kLeaf));
-    for (int l = 0; l < nl; ++l) {
-      if (l + kLeafPrefetch < nl) prefetch(packets + (leaves[l + kLeafPrefetch] & ~kLeaf));
-      const uint32_t p = leaves[l] & ~kLeaf;
-      const Packet& pk = packets[p];
-      F4 vx = load4(pk.x) - ox, vy = load4(pk.y) - oy, vz = load4(pk.z) - oz;
-      F4 t = vx * dx + vy * dy + vz * dz;
-      F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
-      F4 d2 = ex * ex + ey * ey + ez * ez;
-      const F4 r2 = load4(pk.r2);
-      nh = addHits(hits, nh, maskHit(t, tMin4, tMax4, d2, r2), p * kPacket, t, d2, r2);
-      if (nh > kHitBuffer - int(kPacket)) {
-        out.insert(out.end(), hits, hits + nh);
-        nh = 0;
-      }
-    }
+    nh = testLeaves(packets, leaves, nl, lr, hits, nh, out);
     nl = 0;
     if (!more) break;
   }
