@@ -63,7 +63,7 @@ class BeamRadianceEstimator final : public VolumeEstimator {
                ? double(query_->bytes() + photons_.size() * sizeof(DiscPhoton)) / double(count_)
                : 0.0;
   }
-  // The packed photon (8) and the BVH over the volume photons (about 31 bytes per photon
+  // The packed photon (8) and the BVH over the volume photons (about 23 bytes per photon
   // measured; 64 allowed, with the build's scratch) plus the centres and radii it is
   // built from (16 and 4).
   uint64_t memoryEstimate(uint64_t photons) const override { return photons * (8 + 64 + 16 + 4); }
