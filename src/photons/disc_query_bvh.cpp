@@ -63,16 +63,35 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // rounded outward, so each child's box holds its spheres. q[0] lo x, q[1] hi x, q[2] lo y,
 // q[3] hi y, q[4] lo z, q[5] hi z. An empty slot has child reference 0 (node 0 is the
 // root, no one's child).
+//
+// A node whose children are all leaves (a "ball" node) bounds them by spheres instead:
+// with the adaptive radius a leaf's box is not much bigger than one photon's sphere, and
+// a sphere about the leaf's centroid, of radius R >= |c_i - c| + r_i for each of its
+// spheres, culls about a third of the leaves whose box a ray meets. (Where a ray meets
+// sphere i at its projection t_i, it passes within R of c at t_i +- |c_i - c|.) Its
+// children are consecutive leaves, first .. first + count - 1; their centres are in
+// 16-bit quanta of scale[0] from lo, rounded to nearest, their radii in the same quanta
+// rounded up, with the centres' rounding added.
 struct alignas(64) Node4 {
   float lo[3], scale[3];
-  uint8_t q[6][4];
-  uint32_t child[4];
+  union {
+    struct {
+      uint8_t q[6][4];
+      uint32_t child[4];
+    } box;
+    struct {
+      uint16_t c[3][4], R[4];
+      uint32_t first, count;
+    } ball;
+  };
 };
 static_assert(sizeof(Node4) == 64);
 
 constexpr uint32_t kPacket = 8;  // spheres per leaf, a multiple of 4
-// A child reference: a node index, or kLeaf | leaf index.
-constexpr uint32_t kLeaf = 0x80000000u;
+// A child reference: a node index, kBall | the index of a ball node, or kLeaf | leaf
+// index.
+constexpr uint32_t kLeaf = 0x80000000u, kBall = 0x40000000u;
+constexpr uint32_t kIndex = ~(kLeaf | kBall);
 
 struct alignas(64) Packet {
   float x[kPacket], y[kPacket], z[kPacket], r2[kPacket];  // an unused lane: r2 = -1, never hit
@@ -230,10 +249,14 @@ class Builder {
     const int k = c;
 
     Node4& nd = nodes_[index];
+    if (packetsOf(r.size()) <= 4) {  // every child a leaf
+      ball(nd, kids, k);
+      return;
+    }
     uint32_t next = index + 1, first[4] = {};
     alignas(16) float lo[4][4], hi[4][4];  // the children's boxes, widened
     for (int i = 0; i < 4; ++i) {
-      nd.child[i] = 0;
+      nd.box.child[i] = 0;
       if (i >= k) continue;
       store4(lo[i], kids[i].rb.box.lo);
       store4(hi[i], kids[i].rb.box.hi);
@@ -245,9 +268,10 @@ class Builder {
         hi[i][a] += pad;
       }
       if (kids[i].size() <= kPacket) {
-        nd.child[i] = kLeaf | kids[i].begin / kPacket;
+        nd.box.child[i] = kLeaf | kids[i].begin / kPacket;
       } else {
-        nd.child[i] = first[i] = next;
+        first[i] = next;
+        nd.box.child[i] = next | (packetsOf(kids[i].size()) <= 4 ? kBall : 0);
         next += count_.at(packetsOf(kids[i].size()));
       }
     }
@@ -294,9 +318,63 @@ class Builder {
           ql = 0;  // a flat box (s = 0: every plane at l) or an unbounded one (NaN scale:
           qh = 0;  // its tests are NaN, which the traversal ignores, so never culled)
         }
-        nd.q[2 * a][i] = uint8_t(ql);
-        nd.q[2 * a + 1][i] = uint8_t(qh);
+        nd.box.q[2 * a][i] = uint8_t(ql);
+        nd.box.q[2 * a + 1][i] = uint8_t(qh);
       }
+    }
+  }
+
+  // A ball node over the k leaves kids[0, k).
+  void ball(Node4& nd, const Range* kids, int k) const {
+    double c[4][3] = {}, R[4] = {}, lo[3], hi[3], extent = 0;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = kInf;
+      hi[a] = -kInf;
+    }
+    for (int i = 0; i < k; ++i) {
+      const Prim* q = prims_.data() + kids[i].begin;
+      const uint32_t m = kids[i].size();
+      for (uint32_t j = 0; j < m; ++j)
+        for (int a = 0; a < 3; ++a) c[i][a] += double(q[j].c[a]) / double(m);
+      for (uint32_t j = 0; j < m; ++j) {
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a) {
+          d2 += (double(q[j].c[a]) - c[i][a]) * (double(q[j].c[a]) - c[i][a]);
+          extent = std::max(extent, std::abs(double(q[j].c[a])));
+        }
+        R[i] = std::max(R[i], std::sqrt(d2) + std::max(double(q[j].c[3]), 0.0));
+      }
+      // Against the rounding of the query's test (as the boxes' pad).
+      R[i] = R[i] * (1 + 1e-5) + extent * 1e-6;
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], c[i][a] - R[i]);
+        hi[a] = std::max(hi[a], c[i][a] + R[i]);
+      }
+    }
+    double size = 0;
+    for (int a = 0; a < 3; ++a) size = std::max(size, hi[a] - lo[a]);
+    // The quantum: centres within lo + [0, 65535] quanta, radii (at most size / 2, plus
+    // the centres' rounding) as well.
+    const float u = float(size / 65000.0);
+    for (int a = 0; a < 3; ++a) {
+      nd.lo[a] = float(lo[a]);
+      nd.scale[a] = u;
+    }
+    nd.ball.first = kids[0].begin / kPacket;
+    nd.ball.count = uint32_t(k);
+    for (int i = 0; i < 4; ++i) {
+      double err2 = 0;  // the squared distance from the centre as the query computes it
+      for (int a = 0; a < 3; ++a) {
+        long q = 0;
+        if (i < k && u > 0) q = std::lround((c[i][a] - double(nd.lo[a])) / double(u));
+        q = std::clamp(q, 0L, 65535L);
+        nd.ball.c[a][i] = uint16_t(q);
+        const double e = double(nd.lo[a]) + double(q) * double(u) - c[i][a];
+        err2 += e * e;
+      }
+      long qR = 0;
+      if (i < k) qR = u > 0 ? long(std::ceil((R[i] + std::sqrt(err2)) / double(u))) + 2 : 0;
+      nd.ball.R[i] = uint16_t(std::clamp(qR, 0L, 65535L));
     }
   }
 
@@ -404,7 +482,7 @@ class BvhDiscQuery final : public DiscQuery {
       nodes_ = BigArray<Node4>(countNodes(packetCount, count));
       Builder builder(prims, nodes_, count);
       builder.build(0, {0, n, builder.bounds(0, n)});
-      root_ = 0;
+      root_ = packetCount <= 4 ? kBall : 0;
     }
     // Leaf i is packet i: spheres 8i .. 8i + 7 in the order the splits left them.
     packets_ = BigArray<Packet>(packetCount);
@@ -543,6 +621,7 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   const int nearX = inv[0] < 0, nearY = 2 + (inv[1] < 0), nearZ = 4 + (inv[2] < 0);
   const int farX = nearX ^ 1, farY = nearY ^ 1, farZ = nearZ ^ 1;
   const F4 tLo4 = splat(tLo), tHi4 = splat(tHi);
+  const F4 dx = splat(d.x), dy = splat(d.y), dz = splat(d.z);
   const LeafRay lr{{o.x, o.y, o.z}, {d.x, d.y, d.z}, tMin, tMax};
   const Node4* nodes = nodes_.data();
   const Packet* packets = packets_.data();
@@ -564,33 +643,51 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
   }
   for (;;) {
     while (head != tail && nl <= kBatch - 4) {
-      const Node4& nd = nodes[ring[tail++ % kLookahead]];
-      // A plane at lo + q scale is met at t = q (scale / d) + (lo - o) / d. The axis term
-      // goes first: a NaN slab (0 * inf, on an axis the ray is parallel to) leaves the
-      // accumulator as it is, which never culls a box.
-      const F4 ax = splat(nd.scale[0] * inv[0]), bx = splat((nd.lo[0] - o.x) * inv[0]);
-      const F4 ay = splat(nd.scale[1] * inv[1]), by = splat((nd.lo[1] - o.y) * inv[1]);
-      const F4 az = splat(nd.scale[2] * inv[2]), bz = splat((nd.lo[2] - o.z) * inv[2]);
-      F4 tn = max4(bytes4(nd.q[nearX]) * ax + bx, tLo4);
-      F4 tf = min4(bytes4(nd.q[farX]) * ax + bx, tHi4);
-      tn = max4(bytes4(nd.q[nearY]) * ay + by, tn);
-      tf = min4(bytes4(nd.q[farY]) * ay + by, tf);
-      tn = max4(bytes4(nd.q[nearZ]) * az + bz, tn);
-      tf = min4(bytes4(nd.q[farZ]) * az + bz, tf);
-      const unsigned m = maskLe(tn, tf);
-      for (int i = 0; i < 4; ++i) {
-        const uint32_t c = nd.child[i];
-        const unsigned hit = (m >> i) & unsigned(c != 0), leaf = c >> 31;
-        stack[sp] = c;
-        sp += int(hit & ~leaf);
-        leaves[nl] = c;
-        nl += int(hit & leaf);
+      const uint32_t ref = ring[tail++ % kLookahead];
+      const Node4& nd = nodes[ref & kIndex];
+      if (ref & kBall) {
+        // Sphere j at lo + q_j u: v = q_j u + (lo - o); hits append leaves first + j.
+        const F4 u = splat(nd.scale[0]);
+        const F4 vx = shorts4(nd.ball.c[0]) * u + splat(nd.lo[0] - o.x);
+        const F4 vy = shorts4(nd.ball.c[1]) * u + splat(nd.lo[1] - o.y);
+        const F4 vz = shorts4(nd.ball.c[2]) * u + splat(nd.lo[2] - o.z);
+        const F4 t = vx * dx + vy * dy + vz * dz;
+        const F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
+        const F4 d2 = ex * ex + ey * ey + ez * ez;
+        const unsigned m =
+            maskBound(t, shorts4(nd.ball.R) * u, tLo4, tHi4, d2) & ((1u << nd.ball.count) - 1);
+        for (uint32_t i = 0; i < 4; ++i) {
+          leaves[nl] = kLeaf | (nd.ball.first + i);
+          nl += int((m >> i) & 1);
+        }
+      } else {
+        // A plane at lo + q scale is met at t = q (scale / d) + (lo - o) / d. The axis term
+        // goes first: a NaN slab (0 * inf, on an axis the ray is parallel to) leaves the
+        // accumulator as it is, which never culls a box.
+        const F4 ax = splat(nd.scale[0] * inv[0]), bx = splat((nd.lo[0] - o.x) * inv[0]);
+        const F4 ay = splat(nd.scale[1] * inv[1]), by = splat((nd.lo[1] - o.y) * inv[1]);
+        const F4 az = splat(nd.scale[2] * inv[2]), bz = splat((nd.lo[2] - o.z) * inv[2]);
+        F4 tn = max4(bytes4(nd.box.q[nearX]) * ax + bx, tLo4);
+        F4 tf = min4(bytes4(nd.box.q[farX]) * ax + bx, tHi4);
+        tn = max4(bytes4(nd.box.q[nearY]) * ay + by, tn);
+        tf = min4(bytes4(nd.box.q[farY]) * ay + by, tf);
+        tn = max4(bytes4(nd.box.q[nearZ]) * az + bz, tn);
+        tf = min4(bytes4(nd.box.q[farZ]) * az + bz, tf);
+        const unsigned m = maskLe(tn, tf);
+        for (int i = 0; i < 4; ++i) {
+          const uint32_t c = nd.box.child[i];
+          const unsigned hit = (m >> i) & unsigned(c != 0), leaf = c >> 31;
+          stack[sp] = c;
+          sp += int(hit & ~leaf);
+          leaves[nl] = c;
+          nl += int(hit & leaf);
+        }
       }
       // Near the stack's capacity, the traversal turns depth first (see kStackGuard).
       const unsigned ahead = sp < kStackGuard ? kLookahead : 1;
       while (head - tail < ahead && sp > 0) {
         const uint32_t r = stack[--sp];
-        prefetch(nodes + r);
+        prefetch(nodes + (r & kIndex));
         ring[head++ % kLookahead] = r;
       }
     }

@@ -35,12 +35,25 @@ inline F4 bytes4(const uint8_t* p) {
   const __m128i b = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(w), z), z);
   return {_mm_cvtepi32_ps(b)};
 }
+// Four 16-bit unsigned integers as floats.
+inline F4 shorts4(const uint16_t* p) {
+  const __m128i s = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+  return {_mm_cvtepi32_ps(_mm_unpacklo_epi16(s, _mm_setzero_si128()))};
+}
 // Bit i set where a[i] <= b[i].
 inline unsigned maskLe(F4 a, F4 b) { return unsigned(_mm_movemask_ps(_mm_cmple_ps(a.v, b.v))); }
 // Bit i set where lo[i] <= t[i] < hi[i] and d2[i] < r2[i].
 inline unsigned maskHit(F4 t, F4 lo, F4 hi, F4 d2, F4 r2) {
   __m128 m = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(t.v, lo.v), _mm_cmplt_ps(t.v, hi.v)),
                         _mm_cmplt_ps(d2.v, r2.v));
+  return unsigned(_mm_movemask_ps(m));
+}
+// Bit i set where a sphere of centre projection t[i] and radius R[i] at squared distance
+// d2[i] from the ray's line may reach the segment: d2 < R^2, t + R >= lo, t - R < hi.
+inline unsigned maskBound(F4 t, F4 R, F4 lo, F4 hi, F4 d2) {
+  __m128 m = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(_mm_add_ps(t.v, R.v), lo.v),
+                                   _mm_cmplt_ps(_mm_sub_ps(t.v, R.v), hi.v)),
+                        _mm_cmplt_ps(d2.v, _mm_mul_ps(R.v, R.v)));
   return unsigned(_mm_movemask_ps(m));
 }
 #else
@@ -66,9 +79,20 @@ HAZE_F4_OP(max4, a.v[i] > b.v[i] ? a.v[i] : b.v[i])
 inline F4 bytes4(const uint8_t* p) {
   return {{float(p[0]), float(p[1]), float(p[2]), float(p[3])}};
 }
+inline F4 shorts4(const uint16_t* p) {
+  return {{float(p[0]), float(p[1]), float(p[2]), float(p[3])}};
+}
 inline unsigned maskLe(F4 a, F4 b) {
   unsigned m = 0;
   for (int i = 0; i < 4; ++i) m |= unsigned(a.v[i] <= b.v[i]) << i;
+  return m;
+}
+inline unsigned maskBound(F4 t, F4 R, F4 lo, F4 hi, F4 d2) {
+  unsigned m = 0;
+  for (int i = 0; i < 4; ++i)
+    m |= unsigned(t.v[i] + R.v[i] >= lo.v[i] && t.v[i] - R.v[i] < hi.v[i] &&
+                  d2.v[i] < R.v[i] * R.v[i])
+         << i;
   return m;
 }
 inline unsigned maskHit(F4 t, F4 lo, F4 hi, F4 d2, F4 r2) {
