@@ -8,6 +8,7 @@
 //     L_r(x, w) ~= sum_p f_r(w, w_p) Phi_p K2(x - x_p).
 // Phi is already divided by the number of emitted photon paths.
 #pragma once
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -39,12 +40,14 @@ struct OctDirection {
   Vec3 decode() const {
     float x = float(u) * (2.0f / 65535.0f) - 1.0f;
     float y = float(v) * (2.0f / 65535.0f) - 1.0f;
-    float z = 1.0f - std::abs(x) - std::abs(y);
-    if (z < 0) {
-      float ox = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
-      float oy = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
-      x = ox, y = oy;
-    }
+    const float z = 1.0f - std::abs(x) - std::abs(y);
+    // The lower hemisphere's fold undone without a branch (its sign is as good as random
+    // over a density estimate's photons): for z < 0, x - sign(x) (-z) = sign(x) (1 - |y|),
+    // and likewise y (Cigolle et al. 2014, "A Survey of Efficient Representations for
+    // Independent Unit Vectors").
+    const float f = std::max(-z, 0.0f);
+    x += x >= 0 ? -f : f;
+    y += y >= 0 ? -f : f;
     return normalize(Vec3(x, y, z));
   }
 };

@@ -29,6 +29,9 @@ Color HomogeneousMedium::transmittance(float d) const {
     for (int c = 0; c < 3; ++c) r[c] = sigmaT_[c] > 0 ? 0.0f : 1.0f;
     return r;
   }
+  // A grey sigma_t (the common case, e.g. the Smoky Cornell Box) takes one exp, not
+  // three: the same value in each channel, bit for bit.
+  if (sigmaT_.r == sigmaT_.g && sigmaT_.g == sigmaT_.b) return Color(std::exp(sigmaT_.r * -d));
   return exp(sigmaT_ * -d);
 }
 

@@ -10,11 +10,6 @@ PhaseSample IsotropicPhase::sample(const Vec3&, Vec2 u) const {
   return {sampleUniformSphere(u), kInv4Pi};
 }
 
-float henyeyGreenstein(float cosTheta, float g) {
-  float denom = 1.0f + g * g - 2.0f * g * cosTheta;
-  return kInv4Pi * (1.0f - g * g) / (denom * std::sqrt(std::max(denom, 1e-12f)));
-}
-
 float HenyeyGreenstein::eval(const Vec3& wo, const Vec3& wi) const {
   return henyeyGreenstein(-dot(wo, wi), g_);
 }

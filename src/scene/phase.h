@@ -2,6 +2,7 @@
 // the viewer, wi toward where light comes from. A phase function's value is also its
 // sampling density, so sampling returns weight 1.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,7 +44,10 @@ class HenyeyGreenstein final : public PhaseFunction {
   float g_;
 };
 
-float henyeyGreenstein(float cosTheta, float g);
+inline float henyeyGreenstein(float cosTheta, float g) {
+  const float denom = 1.0f + g * g - 2.0f * g * cosTheta;
+  return kInv4Pi * (1.0f - g * g) / (denom * std::sqrt(std::max(denom, 1e-12f)));
+}
 
 // A phase function evaluated in an inner loop (a density estimate's photons or beams):
 // the isotropic and Henyey-Greenstein kinds without a virtual call each time.
