@@ -69,6 +69,55 @@ TEST_P(BeamKernels, KernelIntegratesToOneOverTheDisc) {
 INSTANTIATE_TEST_SUITE_P(Kernels, BeamKernels,
                          ::testing::Values(BeamKernel::Constant, BeamKernel::Biweight));
 
+// In a homogeneous medium the estimate's sum runs four photons at a time (SSE, with its
+// own exp): against the sum over the same hits in double precision, from the photons as
+// packed (power, direction), with std::exp and the phase function's own eval.
+TEST_P(BeamKernels, HomogeneousSumMatchesTheTermsInDouble) {
+  Rng rng(41);
+  std::vector<Photon> ph;
+  for (int i = 0; i < 20000; ++i) {
+    Vec3 p(rng.next1D(), rng.next1D(), rng.next1D());
+    Vec3 d = normalize(Vec3(rng.next1D() - 0.5f, rng.next1D() - 0.5f, rng.next1D() - 0.5f));
+    Color c(0.2f + rng.next1D(), 0.1f + 0.5f * rng.next1D(), 0.7f * rng.next1D());
+    ph.emplace_back(p, d, c * 1e-4f, 0);
+  }
+  std::vector<float> radii(ph.size());
+  for (float& r : radii) r = 0.02f + 0.05f * rng.next1D();
+  Beams b = makeBeams(ph, radii, true);
+  std::vector<Vec3> centers;
+  for (const Photon& p : b.map.photons()) centers.push_back(p.p);
+  b.build(centers);
+  for (float g : {0.0f, 0.6f, -0.3f}) {
+    HomogeneousMedium fog(Color(0.3f, 0.5f, 0.1f), Color(0.9f, 0.4f, 1.2f));
+    fog.setPhase(std::make_shared<HenyeyGreenstein>(g));
+    std::vector<DiscHit> scratch, hits;
+    int checked = 0;
+    for (int i = 0; i < 40; ++i) {
+      Vec3 o(rng.next1D(), rng.next1D(), -0.2f);
+      Vec3 d = normalize(Vec3(rng.next1D() - 0.5f, rng.next1D() - 0.5f, 1.0f));
+      const float tMax = 0.3f + rng.next1D();
+      Color L =
+          beamRadianceEstimate(b.packed, *b.query, {o, d}, tMax, fog, GetParam(), scratch, rng);
+      b.query->query({o, d}, 0.0f, tMax, hits);
+      double want[3] = {0, 0, 0};
+      const Color sigmaT = fog.sigmaT(o);
+      for (const DiscHit& h : hits) {
+        const DiscPhoton& q = b.packed[h.index];
+        double w = 1.0 / (M_PI * double(h.r2));
+        if (GetParam() == BeamKernel::Biweight) w *= 3.0 * std::pow(1.0 - double(h.d2) / h.r2, 2);
+        const double p = fog.phase().eval(-d, q.wi.decode());
+        const Color phi = q.power.decode();
+        for (int c = 0; c < 3; ++c) want[c] += std::exp(-double(sigmaT[c]) * h.t) * phi[c] * p * w;
+      }
+      if (hits.empty()) continue;
+      ++checked;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(L[c], want[c], 2e-5 * want[c] + 1e-12) << "g " << g << ", ray " << i;
+    }
+    EXPECT_GT(checked, 30);
+  }
+}
+
 TEST(BeamEstimate, AdaptiveRadiiAreEachPhotonsKthDistance) {
   // Photons in dense clusters and sparse between them (the radii jump from photon to
   // photon): adaptiveRadii, which starts each search bounded by its neighbour's radius,
