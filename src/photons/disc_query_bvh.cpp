@@ -18,7 +18,8 @@
 // (docs/results.md, issue 19).
 //
 // Layout: nodes of 64 bytes, one cache line (the node's box, its four children's boxes
-// in 8-bit quanta of it, and four child references); leaves are packets of eight spheres
+// in 8-bit quanta of it, and four child references; a node over leaves bounds them by
+// spheres instead, see Node4); leaves are packets of eight spheres
 // (x[8], y[8], z[8], r2[8], 128 bytes, tested four lanes at a time), the photons' original
 // indices in a parallel array (order()). Large arrays ask for transparent huge pages
 // (fewer TLB misses in the query, far fewer page faults in the build).
