@@ -562,6 +562,14 @@ constexpr int kBatch = 64;
 constexpr int kLeafPrefetch = 16;
 constexpr unsigned kLookahead = 32;
 
+// Four points v (relative to the ray's origin) against the ray's line of direction d:
+// their projections t = v . d and, returned, their squared distances |v - t d|^2.
+inline F4 lineDistance2(F4 vx, F4 vy, F4 vz, F4 dx, F4 dy, F4 dz, F4& t) {
+  t = vx * dx + vy * dy + vz * dz;
+  const F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
+  return ex * ex + ey * ey + ez * ez;
+}
+
 // What a batch of leaf tests needs of the ray.
 struct LeafRay {
   float o[3], d[3], tMin, tMax;
@@ -585,10 +593,9 @@ int testLeaves(const Packet* packets, const uint32_t* leaves, int nl, const Leaf
     const uint32_t p = leaves[l] & ~kLeaf;
     const Packet& pk = packets[p];
     for (uint32_t g = 0; g < kPacket; g += 4) {
-      F4 vx = load4(pk.x + g) - ox, vy = load4(pk.y + g) - oy, vz = load4(pk.z + g) - oz;
-      F4 t = vx * dx + vy * dy + vz * dz;
-      F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
-      F4 d2 = ex * ex + ey * ey + ez * ez;
+      F4 t;
+      const F4 d2 = lineDistance2(load4(pk.x + g) - ox, load4(pk.y + g) - oy, load4(pk.z + g) - oz,
+                                  dx, dy, dz, t);
       const F4 r2 = load4(pk.r2 + g);
       nh = addHits(hits, nh, maskHit(t, tMin4, tMax4, d2, r2), p * kPacket + g, t, d2, r2);
     }
@@ -649,12 +656,11 @@ void BvhDiscQuery::query(const Ray& ray, float tMin, float tMax, std::vector<Dis
       if (ref & kBall) {
         // Sphere j at lo + q_j u: v = q_j u + (lo - o); hits append leaves first + j.
         const F4 u = splat(nd.scale[0]);
-        const F4 vx = shorts4(nd.ball.c[0]) * u + splat(nd.lo[0] - o.x);
-        const F4 vy = shorts4(nd.ball.c[1]) * u + splat(nd.lo[1] - o.y);
-        const F4 vz = shorts4(nd.ball.c[2]) * u + splat(nd.lo[2] - o.z);
-        const F4 t = vx * dx + vy * dy + vz * dz;
-        const F4 ex = vx - dx * t, ey = vy - dy * t, ez = vz - dz * t;
-        const F4 d2 = ex * ex + ey * ey + ez * ez;
+        F4 t;
+        const F4 d2 =
+            lineDistance2(shorts4(nd.ball.c[0]) * u + splat(nd.lo[0] - o.x),
+                          shorts4(nd.ball.c[1]) * u + splat(nd.lo[1] - o.y),
+                          shorts4(nd.ball.c[2]) * u + splat(nd.lo[2] - o.z), dx, dy, dz, t);
         const unsigned m =
             maskBound(t, shorts4(nd.ball.R) * u, tLo4, tHi4, d2) & ((1u << nd.ball.count) - 1);
         for (uint32_t i = 0; i < 4; ++i) {
