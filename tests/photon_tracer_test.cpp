@@ -362,5 +362,44 @@ TEST(PhotonTracer, EndingUselessPathsLeavesTheMapsAsTheyWere) {
   EXPECT_LT(double(rays[1]), 0.8 * double(rays[0])) << rays[1] << " of " << rays[0];
 }
 
+// A map that cannot fill within the cap while another goes on filling: it stops at a
+// fiftieth of its count (the floor), and its power is divided by the paths it took its
+// photons from, not by every path traced (which would darken it by their ratio).
+TEST(PhotonTracer, AMapThatCannotFillKeepsTheFloorAndItsOwnPaths) {
+  auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
+  const Scene& scene = *loaded;
+  PhotonTracerSettings st;
+  st.wanted = {0, 100000, 40000};
+  st.maxPaths = 300000;
+  st.seed = 5;
+  const PhotonTracingResult r = tracePhotons(scene, st);
+  const PhotonMap& caustic = r.maps[kCausticMap];
+  std::printf(
+      "[ figures  ] caustic map %zu photons from %llu paths, volume %zu from %llu, "
+      "%llu paths traced\n",
+      caustic.size(), (unsigned long long)r.paths[kCausticMap], r.maps[kVolumeMap].size(),
+      (unsigned long long)r.paths[kVolumeMap], (unsigned long long)r.emittedPaths);
+  EXPECT_FALSE(r.full[kCausticMap]);
+  EXPECT_TRUE(r.full[kVolumeMap]);
+  EXPECT_TRUE(r.capped);
+  EXPECT_GE(caustic.size(), 2000u);  // the floor, 100000 / 50
+  EXPECT_LT(caustic.size(), 2200u);  // taken by whole paths: only the last one's extra
+  EXPECT_LT(2 * r.paths[kCausticMap], r.emittedPaths);  // the volume map went on filling
+  // The map is exactly the photons of paths [0, paths): the same paths traced one by one.
+  PhotonEmitter emitter(scene);
+  PhotonPathOutput out;
+  double raw = 0, stored = 0;
+  size_t count = 0;
+  for (uint64_t i = 0; i < r.paths[kCausticMap]; ++i) {
+    for (auto& v : out.photons) v.clear();
+    emitter.tracePath(st, i, out);
+    for (const Photon& p : out.photons[kCausticMap]) raw += p.power.g;
+    count += out.photons[kCausticMap].size();
+  }
+  for (const Photon& p : caustic.photons()) stored += p.power.g;
+  EXPECT_EQ(count, caustic.size());
+  EXPECT_NEAR(stored * double(r.paths[kCausticMap]) / raw, 1.0, 1e-4);
+}
+
 }  // namespace
 }  // namespace haze

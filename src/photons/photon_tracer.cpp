@@ -271,6 +271,8 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
   for (uint64_t w : settings.wanted) totalWanted += w;
   std::array<std::vector<Photon>, kMapKinds> collected;
   std::array<bool, kMapKinds> done{};
+  // What each map takes: its count, or the floor of a map that cannot fill (below).
+  std::array<uint64_t, kMapKinds> target = settings.wanted;
   for (int m = 0; m < kMapKinds; ++m) {
     done[m] = settings.wanted[m] == 0;
     collected[m].reserve(settings.wanted[m]);  // what the memory estimate counts on
@@ -301,9 +303,8 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
         if (done[m]) continue;
         uint64_t have = collected[m].size();
         uint64_t need =
-            have == 0
-                ? next
-                : uint64_t(double(settings.wanted[m] - have) * double(next) / double(have) * 1.05);
+            have == 0 ? next
+                      : uint64_t(double(target[m] - have) * double(next) / double(have) * 1.05);
         nPaths = std::min(nPaths, need + chunk);
       }
       if (!beamsDone()) nPaths = std::min(nPaths, settings.beamPaths - next);
@@ -367,7 +368,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
         if (done[m]) continue;
         const auto& ph = outs[c].photons[m];
         const auto& ends = outs[c].pathEnd[m];
-        uint64_t have = collected[m].size(), wanted = settings.wanted[m];
+        uint64_t have = collected[m].size(), wanted = target[m];
         size_t take = ph.size(), paths = ends.size();
         if (have + ph.size() >= wanted) {
           size_t j = size_t(std::lower_bound(ends.begin(), ends.end(), uint32_t(wanted - have)) -
@@ -375,7 +376,7 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
           take = ends[j];
           paths = j + 1;
           done[m] = true;
-          result.full[m] = true;
+          result.full[m] = wanted == settings.wanted[m];
         }
         collected[m].insert(collected[m].end(), ph.begin(), ph.begin() + ptrdiff_t(take));
         result.paths[m] = first + paths;
@@ -390,26 +391,36 @@ PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings&
       result.interrupted = true;
       break;
     }
-    // Give up on maps that cannot fill within the cap: empty after 2^16 paths while
-    // the others are full, or projected to need more paths than the cap.
+    // Maps that cannot fill within the cap: one empty after 2^16 paths while the others
+    // are full gives up. One projected to need more paths than the cap fills to a floor
+    // of a fiftieth of its count instead, or gives up where the cap would not reach even
+    // that: stopping it as soon as the others are full could leave it a few hundred
+    // photons, whose lookups then span much of the scene (a bias no number of passes
+    // removes; docs/results.md, issue 19).
     for (int m = 0; m < kMapKinds; ++m) {
       if (done[m]) continue;
       uint64_t have = collected[m].size();
       bool othersDone = true;
       for (int o = 0; o < kMapKinds; ++o) othersDone = othersDone && (o == m || done[o]);
-      bool empty = have == 0 && othersDone && next >= (uint64_t(1) << 16);
-      bool tooSlow =
-          have > 0 && double(settings.wanted[m]) * double(next) / double(have) > 1.5 * maxPaths;
-      if (empty || tooSlow) done[m] = true;
+      if (have == 0) {
+        if (othersDone && next >= (uint64_t(1) << 16)) done[m] = true;
+        continue;
+      }
+      const double rate = double(have) / double(next);  // photons a path so far
+      if (double(target[m]) > 1.5 * double(maxPaths) * rate) {
+        const uint64_t floor = std::max<uint64_t>(settings.wanted[m] / 50, 1);
+        if (have >= floor || double(floor) > 1.5 * double(maxPaths) * rate)
+          done[m] = true;
+        else
+          target[m] = floor;
+      }
     }
   }
   result.emittedPaths = next;
-  for (int m = 0; m < kMapKinds; ++m) {
-    if (settings.wanted[m] > 0 && !result.full[m]) {
-      result.paths[m] = next;
-      result.capped = !result.cut;
-    }
-  }
+  // (A map that stopped short keeps its paths: those whose photons it took. Dividing by
+  // every path traced would darken it where the others went on filling after it stopped.)
+  for (int m = 0; m < kMapKinds; ++m)
+    if (settings.wanted[m] > 0 && !result.full[m]) result.capped = !result.cut;
   // Divide by the number of paths each map was traced from.
   for (int m = 0; m < kMapKinds; ++m) {
     auto& ph = collected[m];

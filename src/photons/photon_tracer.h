@@ -67,8 +67,9 @@ struct PhotonTracingResult {
   uint64_t guardHits = 0;    // paths cut at the 2^16-event cap (never, in sane scenes)
 };
 
-// Traces until every wanted map holds at least its count, or settings.maxPaths paths,
-// in parallel; the maps are the same for any thread count. Each photon path i uses the
+// Traces until every wanted map holds at least its count, or settings.maxPaths paths
+// (a map projected not to fill within them stops at a fiftieth of its count), in
+// parallel; the maps are the same for any thread count. Each photon path i uses the
 // random stream mixSeed(seed, i). The maps are built (kd-tree) before returning.
 PhotonTracingResult tracePhotons(const Scene& scene, const PhotonTracerSettings& settings);
 

@@ -127,9 +127,9 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
       else
         logWarning(fmt::format(
             "photonmapper: the {} map holds {} of the {} photons asked for: it fills too slowly "
-            "to reach its count within the cap; tracing stopped after {} photon paths, by which "
-            "its power is divided",
-            mapName(m), photons_.maps[m].size(), s.wanted[m], photons_.emittedPaths));
+            "to reach its count within the cap; it took the photons of the first {} photon "
+            "paths, by which its power is divided",
+            mapName(m), photons_.maps[m].size(), s.wanted[m], photons_.paths[m]));
     }
   }
 
