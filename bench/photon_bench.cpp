@@ -1,15 +1,19 @@
 // Micro-benchmarks of the photon layer: photon tracing on the default scene (all
-// threads, so wall-clock rates), kd-tree build (all threads) and k-nearest queries
-// (single thread) on photons uniform in the unit cube.
+// threads, so wall-clock rates), a pass's photon work part by part on 1 and 2 threads,
+// kd-tree build (all threads) and k-nearest queries (single thread) on photons uniform
+// in the unit cube.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
 #include "io/scene_loader.h"
+#include "photons/disc_query.h"
 #include "photons/estimate.h"
 #include "photons/photon_map.h"
 #include "photons/photon_tracer.h"
@@ -54,6 +58,52 @@ void BM_PhotonTracing(benchmark::State& state) {
   state.counters["rays/s"] = traceS > 0 ? rays / traceS : 0.0;
 }
 BENCHMARK(BM_PhotonTracing)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The photon work of one pass of the default render (the beam radiance estimate) on the
+// default scene, on state.range(0) threads, part by part: tracing (250k global, caustic
+// and volume photons wanted; the caustic map stays empty), the maps' kd-trees, the
+// adaptive radii (k 120, scale 0.7, groups of 8: the defaults) and the disc BVH. Each
+// part's seconds a pass, so that 1 and 2 threads compare part by part (issue 19).
+void BM_PassParts(benchmark::State& state) {
+  const Scene& scene = smokyCornell();
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
+  PhotonTracerSettings settings;
+  settings.wanted = {250000, 250000, 250000};
+  settings.skipDirectVolume = true;
+  double traceS = 0, kdS = 0, radiiS = 0, bvhS = 0;
+  uint64_t seed = 100;
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  for (auto _ : state) {
+    settings.seed = seed++;
+    PhotonTracingResult r = tracePhotons(scene, settings);
+    traceS += r.traceSeconds;
+    kdS += r.buildSeconds;
+    const PhotonMap& map = r.maps[kVolumeMap];
+    const auto t0 = Clock::now();
+    std::vector<float> radii = adaptiveRadii(map, 120, kInfinity, 0.7f, 8);
+    const auto t1 = Clock::now();
+    std::vector<Vec3> centers(map.size());
+    for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
+    std::unique_ptr<DiscQuery> q = makeBvhDiscQuery();
+    q->build(centers, radii);
+    const auto t2 = Clock::now();
+    radiiS += seconds(t0, t1);
+    bvhS += seconds(t1, t2);
+    benchmark::DoNotOptimize(q->order().data());
+  }
+  for (auto [name, v] :
+       {std::pair{"trace_s", traceS}, {"kd_s", kdS}, {"radii_s", radiiS}, {"bvh_s", bvhS}})
+    state.counters[name] = benchmark::Counter(v, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PassParts)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
