@@ -301,7 +301,8 @@ TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithEveryPhotonEstimate)
   // the beam estimate and photon beams. Without a bias, E[relMSE(het, hom)] is the sum of the two
   // images' variances, which half the relMSE between two renders of each (different
   // seeds) estimates; the heterogeneous images are noisier (ratio tracking's
-  // transmittance estimates are 0 or 1 at constant density). Margin 1.5.
+  // transmittance estimates are 0 or 1 at constant density). Margin 1.5 on the means of
+  // three groups.
   std::string src = test::slurp(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml");
   std::string hom = src;
   auto replace = [](std::string& s, const std::string& a, const std::string& b) {
@@ -332,12 +333,18 @@ TEST_F(VolumeTest, ConstantDensityRendersLikeHomogeneousWithEveryPhotonEstimate)
       PhotonMapperIntegrator pm(p);
       return render(s, pm, 32, seed);
     };
-    Image a = renderWith(*homScene, 1), b = renderWith(*homScene, 2);
-    Image h = renderWith(*hetScene, 3), h2 = renderWith(*hetScene, 4);
-    double noiseHom = compareImages(a, b, nullptr).relMse;
-    double noiseHet = compareImages(h, h2, nullptr).relMse;
-    double diff = compareImages(h, a, nullptr).relMse;
-    double expected = 0.5 * (noiseHom + noiseHet);
+    // Three groups of four renders, pooled: one group's ratio of the two swings with the
+    // few pixels that dominate a relMSE (0.63 to 1.78 over three groups for the march with
+    // k 10, 0.79 to 1.04 with k 120).
+    double diff = 0, expected = 0;
+    for (uint64_t group : {0, 10, 20}) {
+      Image a = renderWith(*homScene, group + 1), b = renderWith(*homScene, group + 2);
+      Image h = renderWith(*hetScene, group + 3), h2 = renderWith(*hetScene, group + 4);
+      double noiseHom = compareImages(a, b, nullptr).relMse;
+      double noiseHet = compareImages(h, h2, nullptr).relMse;
+      diff += compareImages(h, a, nullptr).relMse / 3;
+      expected += 0.5 * (noiseHom + noiseHet) / 3;
+    }
     std::printf(
         "[ figures  ] %s: relMSE heterogeneous vs homogeneous %.5f, expected from the "
         "noise alone %.5f\n",

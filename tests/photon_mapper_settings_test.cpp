@@ -73,9 +73,26 @@ TEST(PhotonMapperSettings, ValuesAreReadAndEchoedAndRangesChecked) {
   EXPECT_NE(error("volumeEstimate", Properties::Kind::String, std::string("points"))
                 .find("volumeEstimate"),
             std::string::npos);
+  EXPECT_NE(error("volumeLookupSize", Properties::Kind::Integer, 1LL)
+                .find("'volumeLookupSize' must be 0 (automatic) or at least 2"),
+            std::string::npos);
+  EXPECT_EQ(error("volumeLookupSize", Properties::Kind::Integer, 0LL), "no error");
   EXPECT_NE(error("beamRadii", Properties::Kind::String, std::string("fixed"))
                 .find("volumeLookupRadius must then be > 0"),
             std::string::npos);
+}
+
+TEST(PhotonMapperSettings, TheVolumeLookupSizeIsAutomaticByEstimator) {
+  PhotonMapperSettings s;
+  EXPECT_EQ(s.volumeLookupSize, 0);
+  s.volumeEstimate = "beam";
+  EXPECT_EQ(s.volumeK(), PhotonMapperSettings::kBeamLookupSize);
+  s.volumeEstimate = "march";
+  EXPECT_EQ(s.volumeK(), PhotonMapperSettings::kMarchLookupSize);
+  s.volumeLookupSize = 77;  // as given, for every estimator
+  EXPECT_EQ(s.volumeK(), 77);
+  s.volumeEstimate = "beam";
+  EXPECT_EQ(s.volumeK(), 77);
 }
 
 TEST(PhotonMapperSettings, FilledDirectlyTheyAreCheckedToo) {

@@ -117,12 +117,18 @@ TEST(PhotonEstimate, SurfaceEstimateIsTheFormulaOnHandPlacedPhotons) {
 TEST(PhotonMapper, AirLightMarchConvergesToQuadrature) {
   // The error of the mean of four independent renders (photon maps of seeds 3 to 6): one
   // map's error swings with the few photons next to the point light, whose density is
-  // singular there (0.033 to 0.071 at 256000 photons over seeds).
+  // singular there (0.033 to 0.071 at 256000 photons over seeds). k is fixed at Mitsuba's
+  // 120, whose blur dominates at 4000 photons, so that the error falls with the photon
+  // count alone. With the march's automatic k of 10 one render's error swings more (0.07
+  // to 0.27 at 32000 photons over seeds 3 to 18), so these four seeds' mean need not fall
+  // from 4000 to 32000; its bias is lower (the image mean over those 16 seeds: +3.7 % at
+  // 32000 and -0.01 % at 256000, against +5.7 % and +1.4 % with 120).
   test::AirLight air;
   double prev = 1e30;
   for (long long n : {4000, 32000, 256000}) {
     // Single scattering: light -> one collision -> camera.
     auto pm = photonMapper([&](PhotonMapperSettings& s) {
+      s.volumeLookupSize = 120;
       s.volumePhotons = n;
       s.globalPhotons = 0;
       s.causticPhotons = 0;
@@ -183,24 +189,42 @@ TEST(PhotonMapper, ConvergesToVolPathAsPhotonsGrow) {
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
   Image ref = render(*scene, volpath, 4096, 1);
-  double prev = 1e30, prevBias = 1e30;
-  for (long long n : {16000, 64000, 256000}) {
-    auto pm = photonMapper([&](PhotonMapperSettings& s) {
-      s.volumePhotons = n;
-      s.globalPhotons = n;
-    });
-    Image img = render(*scene, *pm, 64, 2);
-    ImageDiff d = compareImages(img, ref, nullptr);
-    std::printf("[ figures  ] %6lld photons per map: relMSE %.5f, RMSE %.5f, mean bias %+.5f\n", n,
-                d.relMse, d.rmse, d.meanBias);
-    EXPECT_LT(d.relMse, prev);
-    EXPECT_LT(std::abs(d.meanBias), prevBias);
-    prev = d.relMse;
-    prevBias = std::abs(d.meanBias);
+  // k 120 (Mitsuba's), then the march's automatic k (10): the error falls with the photon
+  // count for both; with 120 so does the image-mean bias, the kernel's blur. With 10 the
+  // blur is smaller, and so is that bias at every count (measured -0.0042, -0.0036,
+  // -0.0028 with 120, -0.0016, -0.0019, -0.0017 with 10, where the mean bias's own
+  // noise is about 0.0005).
+  std::vector<double> bias120;
+  for (int k : {120, 0}) {
+    double prev = 1e30, prevBias = 1e30;
+    size_t i = 0;
+    for (long long n : {16000, 64000, 256000}) {
+      auto pm = photonMapper([&](PhotonMapperSettings& s) {
+        s.volumePhotons = n;
+        s.globalPhotons = n;
+        s.volumeLookupSize = k;
+      });
+      Image img = render(*scene, *pm, 64, 2);
+      ImageDiff d = compareImages(img, ref, nullptr);
+      std::printf(
+          "[ figures  ] k %3d, %6lld photons per map: relMSE %.5f, RMSE %.5f, mean bias %+.5f\n",
+          k ? k : PhotonMapperSettings::kMarchLookupSize, n, d.relMse, d.rmse, d.meanBias);
+      EXPECT_LT(d.relMse, prev);
+      if (k == 120) {
+        EXPECT_LT(std::abs(d.meanBias), prevBias);
+        bias120.push_back(std::abs(d.meanBias));
+      } else {
+        EXPECT_LT(std::abs(d.meanBias), bias120[i]);
+      }
+      prev = d.relMse;
+      prevBias = std::abs(d.meanBias);
+      ++i;
+    }
+    // Measured relMSE 0.0041, 0.0022, 0.0019 (k 120) and 0.0040, 0.0022, 0.0018 (10) at
+    // 16000, 64000, 256000 photons per map; what remains at the largest count is mostly
+    // the sampling noise of both images.
+    EXPECT_LT(prev, 0.0025);
   }
-  // Measured relMSE 0.0041, 0.0024, 0.0018 at 16000, 64000, 256000 photons per map; what
-  // remains at the largest count is mostly the sampling noise of both images.
-  EXPECT_LT(prev, 0.0025);
 }
 
 // Mean of the green channel over a pixel rectangle [x0, x1) x [y0, y1).

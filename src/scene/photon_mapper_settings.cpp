@@ -50,7 +50,11 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "haze: the march's step in scene units (automatic: below)", 0, 1e30, false,
                 "automatic"),
       numberRow("volumeLookupSize", &S::volumeLookupSize,
-                "k of the k-nearest volume lookups (march; the adaptive beam radii)", 2, kSamples),
+                "k of the k-nearest volume lookups (march; the adaptive beam radii); automatic: "
+                "120 for the beam estimate (Mitsuba's default), 10 for the march, whose error at "
+                "60 s was within 4 % of the lowest of k 7 to 120 on five shipped scenes, and "
+                "up to 5 times lower than with 120 (docs/results.md)",
+                0, kSamples, false, "automatic"),
       numberRow("volumeLookupRadius", &S::volumeLookupRadius,
                 "haze: largest volume lookup radius, a fraction of the bounding-sphere radius", 0,
                 1e6, false, "unbounded"),
@@ -113,15 +117,16 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
   return rows;
 }
 
-std::string PhotonMapperSettings::inconsistency() const {
+std::pair<std::string, std::string> PhotonMapperSettings::inconsistency() const {
+  if (volumeLookupSize == 1) return {"volumeLookupSize", "must be 0 (automatic) or at least 2"};
   if (beamRadii == "fixed" && !(volumeLookupRadius > 0))
-    return "is \"fixed\": volumeLookupRadius must then be > 0";
+    return {"beamRadii", "is \"fixed\": volumeLookupRadius must then be > 0"};
   return {};
 }
 
 PhotonMapperSettings PhotonMapperSettings::parse(const Properties& props) {
   PhotonMapperSettings s = parseSettings(table(), props);
-  if (std::string why = s.inconsistency(); !why.empty()) props.fail("beamRadii", why);
+  if (auto [name, why] = s.inconsistency(); !why.empty()) props.fail(name, why);
   return s;
 }
 

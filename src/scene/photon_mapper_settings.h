@@ -20,7 +20,7 @@ struct PhotonMapperSettings {
   bool hideEmitters = false;
   std::string volumeEstimate = "beam";
   float stepSize = 0;
-  int volumeLookupSize = 120;
+  int volumeLookupSize = 0;
   float volumeLookupRadius = 0;
   std::string volumeDirect = "photons", beamRadii = "adaptive";
   float radiusScale = 0.7f;
@@ -34,13 +34,22 @@ struct PhotonMapperSettings {
   int passSamples = 0;
   // passSamples' automatic value in a timed render (--time).
   static constexpr int kTimedPassSamples = 4;
+  // volumeLookupSize's automatic values: Mitsuba's 120 for the beam estimate's radii, and
+  // the march's own (docs/results.md, stop 32).
+  static constexpr int kBeamLookupSize = 120, kMarchLookupSize = 10;
+  // The k of the volume lookups: volumeLookupSize, or its automatic value.
+  int volumeK() const {
+    if (volumeLookupSize > 0) return volumeLookupSize;
+    return volumeEstimate == "march" ? kMarchLookupSize : kBeamLookupSize;
+  }
 
   static const std::vector<SettingRow<PhotonMapperSettings>>& table();
   // Every row read from props, then the checks across settings (props.fail on a bad
   // combination, naming the file and line).
   static PhotonMapperSettings parse(const Properties& props);
-  // The checks across settings; the message names the setting, or is empty when fine.
-  std::string inconsistency() const;
+  // The checks of values the ranges let through and of combinations: the setting to
+  // name and what is wrong with it; the message is empty when all is fine.
+  std::pair<std::string, std::string> inconsistency() const;
   std::vector<std::pair<std::string, std::string>> echo() const {
     return echoSettings(table(), *this);
   }

@@ -31,7 +31,7 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     if (settings_.beamRadii == "fixed")
       radii.assign(map.size(), maxR * scale);  // as given: radiusScale is the adaptive radii's
     else
-      radii = adaptiveRadii(map, settings_.volumeLookupSize, maxR, settings_.radiusScale * scale,
+      radii = adaptiveRadii(map, settings_.volumeK(), maxR, settings_.radiusScale * scale,
                             settings_.radiusGroup);
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;

@@ -30,7 +30,7 @@ class MarchEstimator final : public VolumeEstimator {
     thread_local KnnResult scratch;
     float last2 = kInfinity;  // the last step's search radius: the next one's hint
     return marchSegment(ray, tMax, medium, step_, rng, [&](const Vec3& x) {
-      Color e = volumeRadianceEstimate(*map_, medium.phase(), x, wo, settings_.volumeLookupSize,
+      Color e = volumeRadianceEstimate(*map_, medium.phase(), x, wo, settings_.volumeK(),
                                        maxRadius2_, scratch, scale_, last2);
       last2 = scratch.radius2;
       return e;

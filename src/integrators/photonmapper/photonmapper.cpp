@@ -22,8 +22,8 @@ PhotonMapperIntegrator::PhotonMapperIntegrator(const PhotonMapperSettings& s)
     : settings_(s),
       wanted_{s.globalPhotons, s.causticPhotons, s.volumePhotons},
       sampledDirect_(s.volumeDirect == "sampled") {
-  if (std::string why = s.inconsistency(); !why.empty())
-    throw std::invalid_argument("photonmapper: beamRadii " + why);
+  if (auto [name, why] = s.inconsistency(); !why.empty())
+    throw std::invalid_argument("photonmapper: " + name + " " + why);
   volume_ = makeVolumeEstimator(s);
   if (!volume_->wantsPoints()) wanted_[kVolumeMap] = 0;
 }
@@ -155,12 +155,11 @@ void PhotonMapperIntegrator::beginPass(const Scene& scene, int pass, uint64_t se
     // [R / 1000, R / 10] of the scene's bounding radius R.
     float step = 0.5f * mfp;
     const PhotonMap& vm = photons_.maps[kVolumeMap];
-    if (vm.size() > size_t(settings_.volumeLookupSize)) {
+    if (vm.size() > size_t(settings_.volumeK())) {
       std::vector<float> radii;
       KnnResult res;
       for (size_t i = 0; i < 256; ++i) {
-        vm.knn(vm[i * vm.size() / 256].p, settings_.volumeLookupSize, volumeRadius * volumeRadius,
-               res);
+        vm.knn(vm[i * vm.size() / 256].p, settings_.volumeK(), volumeRadius * volumeRadius, res);
         radii.push_back(std::sqrt(res.radius2));
       }
       std::nth_element(radii.begin(), radii.begin() + 128, radii.end());
