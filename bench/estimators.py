@@ -16,7 +16,9 @@ relMSE(X, truth) plus the reference's noise. The "trimmed" columns drop the --dr
 (default 16) pixels of largest error from every comparison, references' included: a
 few pixels where a camera sample happens to see a small bright light (the same pixel
 samples in every run of one seed and sample count) can otherwise outweigh the rest of
-the image. The last column is the march's step (stepSize, automatic or as given).
+the image. Then the march's step (stepSize, automatic or as given), and the seconds of
+photon tracing, kd-tree builds and the beam estimates' radii and query structures, summed
+over the passes.
 """
 import argparse
 
@@ -59,7 +61,8 @@ def main():
           f"{f'-D spp={args.spp}' if args.spp > 0 else 'its own sampleCount'}; "
           f"references' noise {noise:.6f}, trimmed {noise_trimmed:.6f}")
     print(f"{'run':14} {'passes':>6} {'s':>5} {'beams':>7} {'radius':>7} {'relMSE':>9} "
-          f"{'-noise':>9} {'trimmed':>9} {'-noise':>9} {'step':>8}")
+          f"{'-noise':>9} {'trimmed':>9} {'-noise':>9} {'step':>8} {'trace':>6} {'kd':>6} "
+          f"{'build':>6}")
     defines = {"res": args.res, **({"spp": args.spp} if args.spp > 0 else {})}
     scene = haze.load(args.scene, defines=defines)
     for run in args.runs:
@@ -75,7 +78,9 @@ def main():
         rel, trimmed = (a + b) / 2, (at + bt) / 2
         print(f"{label:14} {st['passes']:6d} {st['seconds']:5.1f} {st.get('beams', 0):7.0f} "
               f"{st.get('beamRadius', 0):7.4f} {rel:9.6f} {rel - noise:9.6f} {trimmed:9.6f} "
-              f"{trimmed - noise_trimmed:9.6f} {st.get('stepSize', 0):8.5f}", flush=True)
+              f"{trimmed - noise_trimmed:9.6f} {st.get('stepSize', 0):8.5f} "
+              f"{st.get('photonTraceSeconds', 0):6.2f} {st.get('kdBuildSeconds', 0):6.2f} "
+              f"{st.get('beamBuildSeconds', 0):6.2f}", flush=True)
 
 
 if __name__ == "__main__":

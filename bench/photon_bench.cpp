@@ -17,6 +17,7 @@
 #include "photons/estimate.h"
 #include "photons/photon_map.h"
 #include "photons/photon_tracer.h"
+#include "scene/photon_mapper_settings.h"
 
 namespace haze {
 namespace {
@@ -67,7 +68,7 @@ BENCHMARK(BM_PhotonTracing)
 // The photon work of one pass of the default render (the beam radiance estimate) on the
 // default scene, on state.range(0) threads, part by part: tracing (250k global, caustic
 // and volume photons wanted; the caustic map stays empty), the maps' kd-trees, the
-// adaptive radii (k 120, scale 0.7, groups of 8: the defaults) and the disc BVH. Each
+// adaptive radii (k 120, scale 0.7, groups of 16: the defaults) and the disc BVH. Each
 // part's seconds a pass, so that 1 and 2 threads compare part by part (issue 19).
 void BM_PassParts(benchmark::State& state) {
   const Scene& scene = smokyCornell();
@@ -88,7 +89,8 @@ void BM_PassParts(benchmark::State& state) {
     kdS += r.buildSeconds;
     const PhotonMap& map = r.maps[kVolumeMap];
     const auto t0 = Clock::now();
-    std::vector<float> radii = adaptiveRadii(map, 120, kInfinity, 0.7f, 8);
+    std::vector<float> radii =
+        adaptiveRadii(map, 120, kInfinity, 0.7f, PhotonMapperSettings().radiusGroup);
     const auto t1 = Clock::now();
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;

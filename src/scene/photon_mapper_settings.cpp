@@ -71,7 +71,8 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
       numberRow("radiusGroup", &S::radiusGroup,
                 "haze: the adaptive beam radii: one k-nearest search for each run of this many "
                 "photons, neighbours in the kd-tree's order, whose radius they all take (off by "
-                "at most a photon's distance to the run's middle one); 1: a search each",
+                "at most a photon's distance to the run's middle one); 1: a search each; 16 had "
+                "a lower error than 8 at 60 s on three shipped scenes (docs/results.md)",
                 1, 64),
       numberRow("radiusScale", &S::radiusScale,
                 "haze: factor on the beam estimate's adaptive radii (fixed ones are "

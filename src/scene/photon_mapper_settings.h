@@ -24,7 +24,7 @@ struct PhotonMapperSettings {
   float volumeLookupRadius = 0;
   std::string volumeDirect = "photons", beamRadii = "adaptive";
   float radiusScale = 0.7f;
-  int radiusGroup = 8;
+  int radiusGroup = 16;
   uint64_t beamPhotons = 25000;
   float beamRadius = 0.005f;
   int beamPieces = 8;
