@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <stdexcept>
-#include <thread>
 
 namespace haze {
 
@@ -60,8 +58,11 @@ uint64_t Accel::raysTraced() const {
 }
 
 bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
-  thread_local const size_t slot =
-      std::hash<std::thread::id>()(std::this_thread::get_id()) % kRaySlots;
+  // Each thread its own slot, in the order threads first trace (a hash of the thread's id
+  // is its pthread_t, an address at a multiple of 64 in every thread, so all of them
+  // shared slot 0).
+  static std::atomic<size_t> threadsSeen{0};
+  thread_local const size_t slot = threadsSeen.fetch_add(1, std::memory_order_relaxed) % kRaySlots;
   rays_[slot].n.fetch_add(1, std::memory_order_relaxed);
   if (shapes_->empty()) return false;
   RTCIntersectContext ctx;
