@@ -53,7 +53,8 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "k of the k-nearest volume lookups (march; the adaptive beam radii); automatic: "
                 "120 for the beam estimate (Mitsuba's default), 10 for the march, whose error at "
                 "60 s was within 4 % of the lowest of k 7 to 120 on five shipped scenes, and "
-                "up to 5 times lower than with 120 (docs/results.md)",
+                "up to 5 times lower than with 120 (docs/results.md); 1 is refused (the k-th "
+                "photon only sets the radius)",
                 0, kSamples, false, "automatic"),
       numberRow("volumeLookupRadius", &S::volumeLookupRadius,
                 "haze: largest volume lookup radius, a fraction of the bounding-sphere radius", 0,
