@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -311,12 +312,23 @@ void expectSameMaps(const PhotonTracingResult& a, const PhotonTracingResult& b) 
   }
 }
 
-TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
-  auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/scenes/smoky-cornell.xml", {});
-  const Scene& scene = *loaded;
+// A scene of the repository (path from its root), loaded with its defaults.
+std::unique_ptr<Scene> repositoryScene(const char* path) {
+  return loadScene(std::string(HAZE_SOURCE_DIR) + path, {});
+}
+
+// Tracer settings of the photons wanted in each map (global, caustic, volume) and a seed.
+PhotonTracerSettings wantedAndSeed(std::array<uint64_t, kMapKinds> wanted, uint64_t seed) {
   PhotonTracerSettings st;
-  st.wanted = {20000, 1000, 30000};
-  st.seed = 9;
+  st.wanted = wanted;
+  st.seed = seed;
+  return st;
+}
+
+TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
+  auto loaded = repositoryScene("/scenes/smoky-cornell.xml");
+  const Scene& scene = *loaded;
+  const PhotonTracerSettings st = wantedAndSeed({20000, 1000, 30000}, 9);
   PhotonTracingResult a, b;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
@@ -339,11 +351,9 @@ TEST(PhotonTracer, MapsAreIdenticalForAnyThreadCount) {
 // Once only the caustic map is filling, paths end at their first diffuse or medium
 // scattering (endUselessPaths): the maps are the same photon for photon, from fewer rays.
 TEST(PhotonTracer, EndingUselessPathsLeavesTheMapsAsTheyWere) {
-  auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
+  auto loaded = repositoryScene("/tests/data/caustic.xml");
   const Scene& scene = *loaded;
-  PhotonTracerSettings st;
-  st.wanted = {300, 3000, 300};
-  st.seed = 4;
+  PhotonTracerSettings st = wantedAndSeed({300, 3000, 300}, 4);
   PhotonTracingResult res[2];
   uint64_t rays[2];
   for (int end = 0; end < 2; ++end) {
@@ -366,12 +376,10 @@ TEST(PhotonTracer, EndingUselessPathsLeavesTheMapsAsTheyWere) {
 // fiftieth of its count (the floor), and its power is divided by the paths it took its
 // photons from, not by every path traced (which would darken it by their ratio).
 TEST(PhotonTracer, AMapThatCannotFillKeepsTheFloorAndItsOwnPaths) {
-  auto loaded = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/caustic.xml", {});
+  auto loaded = repositoryScene("/tests/data/caustic.xml");
   const Scene& scene = *loaded;
-  PhotonTracerSettings st;
-  st.wanted = {0, 100000, 40000};
+  PhotonTracerSettings st = wantedAndSeed({0, 100000, 40000}, 5);
   st.maxPaths = 300000;
-  st.seed = 5;
   const PhotonTracingResult r = tracePhotons(scene, st);
   const PhotonMap& caustic = r.maps[kCausticMap];
   std::printf(
