@@ -77,6 +77,7 @@ void BM_PassParts(benchmark::State& state) {
   settings.wanted = {250000, 250000, 250000};
   settings.skipDirectVolume = true;
   double traceS = 0, kdS = 0, radiiS = 0, bvhS = 0;
+  const PhotonMapperSettings defaults;  // the beam estimate's k, radius scale and group
   uint64_t seed = 100;
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) {
@@ -89,8 +90,8 @@ void BM_PassParts(benchmark::State& state) {
     kdS += r.buildSeconds;
     const PhotonMap& map = r.maps[kVolumeMap];
     const auto t0 = Clock::now();
-    std::vector<float> radii =
-        adaptiveRadii(map, 120, kInfinity, 0.7f, PhotonMapperSettings().radiusGroup);
+    std::vector<float> radii = adaptiveRadii(map, defaults.volumeK(), kInfinity,
+                                             defaults.radiusScale, defaults.radiusGroup);
     const auto t1 = Clock::now();
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;

@@ -11,10 +11,10 @@
 namespace {
 // glibc hands large blocks back to the system as soon as they are freed (mmap above a
 // threshold, and trimming the heap's top), so every pass's photon batches and maps
-// fault their pages in anew, and the page faults of two threads contend. Keeping the
-// freed memory for reuse made photon tracing scale 1.88 to 1.93 times on 2 threads
-// instead of 1.69 to 1.76 (docs/results.md, stop 32). 32 MiB is the largest mmap
-// threshold mallopt takes on 64-bit; larger blocks still come from mmap.
+// fault their pages in anew, and the page faults of two threads contend. With these
+// settings photon tracing scales 1.81 to 1.83 times on 2 threads instead of 1.76
+// (docs/results.md, stop 32). 32 MiB is the largest mmap threshold mallopt takes on
+// 64-bit; larger blocks still come from mmap.
 void keepFreedMemory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);

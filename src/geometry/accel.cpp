@@ -58,9 +58,9 @@ uint64_t Accel::raysTraced() const {
 }
 
 bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
-  // Each thread its own slot, in the order threads first trace (a hash of the thread's id
-  // is its pthread_t, an address at a multiple of 64 in every thread, so all of them
-  // shared slot 0).
+  // Each thread its own slot, in the order threads first trace. (A hash of the thread's
+  // id is its pthread_t, an address that is the same modulo 64 in every thread made by
+  // pthread_create: all of them shared one slot.)
   static std::atomic<size_t> threadsSeen{0};
   thread_local const size_t slot = threadsSeen.fetch_add(1, std::memory_order_relaxed) % kRaySlots;
   rays_[slot].n.fetch_add(1, std::memory_order_relaxed);

@@ -9,7 +9,7 @@ namespace {
 
 class MarchEstimator final : public VolumeEstimator {
  public:
-  explicit MarchEstimator(const PhotonMapperSettings& s) : settings_(s) {}
+  explicit MarchEstimator(const PhotonMapperSettings& s) : settings_(s), k_(s.volumeK()) {}
   bool wantsPoints() const override { return true; }
   bool wantsBeams() const override { return false; }
   int blurDimension() const override { return 3; }
@@ -30,8 +30,8 @@ class MarchEstimator final : public VolumeEstimator {
     thread_local KnnResult scratch;
     float last2 = kInfinity;  // the last step's search radius: the next one's hint
     return marchSegment(ray, tMax, medium, step_, rng, [&](const Vec3& x) {
-      Color e = volumeRadianceEstimate(*map_, medium.phase(), x, wo, settings_.volumeK(),
-                                       maxRadius2_, scratch, scale_, last2);
+      Color e = volumeRadianceEstimate(*map_, medium.phase(), x, wo, k_, maxRadius2_, scratch,
+                                       scale_, last2);
       last2 = scratch.radius2;
       return e;
     });
@@ -42,6 +42,7 @@ class MarchEstimator final : public VolumeEstimator {
 
  private:
   PhotonMapperSettings settings_;
+  int k_;  // volumeLookupSize or its automatic value, resolved once (not at every step)
   const PhotonMap* map_ = nullptr;
   float maxRadius2_ = kInfinity, step_ = 0;
 };
