@@ -74,10 +74,16 @@
     <ref id="stage"/>
     <ref name="exterior" id="haze"/>
   </shape>
+  <!-- The back wall in two parts: in the haze up to the haze's top (y = 5), in clear air
+       above it. -->
   <shape type="rectangle">
-    <transform name="toWorld"><scale x="6" y="3"/><translate y="3" z="-2.8"/></transform>
+    <transform name="toWorld"><scale x="6" y="2.5"/><translate y="2.5" z="-2.8"/></transform>
     <ref id="black"/>
     <ref name="exterior" id="haze"/>
+  </shape>
+  <shape type="rectangle">
+    <transform name="toWorld"><scale x="6" y="0.5"/><translate y="5.5" z="-2.8"/></transform>
+    <ref id="black"/>
   </shape>
 
   <!-- Drum riser and two speaker stacks. -->

@@ -181,7 +181,7 @@
     <float name="beamWidth" value="40"/>
   </emitter>
   <shape type="cube">
-    <transform name="toWorld"><scale value="0.14"/><translate x="-1.90" y="4.02" z="0.50"/></transform>
+    <transform name="toWorld"><scale value="0.135"/><translate x="-1.90" y="4.02" z="0.50"/></transform>
     <bsdf type="null"/>
     <ref name="exterior" id="fog"/>
   </shape>
@@ -202,7 +202,7 @@
     <float name="beamWidth" value="40"/>
   </emitter>
   <shape type="cube">
-    <transform name="toWorld"><scale value="0.14"/><translate x="1.90" y="4.02" z="-2.50"/></transform>
+    <transform name="toWorld"><scale value="0.135"/><translate x="1.90" y="4.02" z="-2.50"/></transform>
     <bsdf type="null"/>
     <ref name="exterior" id="fog"/>
   </shape>
@@ -223,7 +223,7 @@
     <float name="beamWidth" value="40"/>
   </emitter>
   <shape type="cube">
-    <transform name="toWorld"><scale value="0.14"/><translate x="-1.90" y="4.02" z="-5.50"/></transform>
+    <transform name="toWorld"><scale value="0.135"/><translate x="-1.90" y="4.02" z="-5.50"/></transform>
     <bsdf type="null"/>
     <ref name="exterior" id="fog"/>
   </shape>
@@ -244,7 +244,7 @@
     <float name="beamWidth" value="40"/>
   </emitter>
   <shape type="cube">
-    <transform name="toWorld"><scale value="0.14"/><translate x="1.90" y="4.02" z="-8.50"/></transform>
+    <transform name="toWorld"><scale value="0.135"/><translate x="1.90" y="4.02" z="-8.50"/></transform>
     <bsdf type="null"/>
     <ref name="exterior" id="fog"/>
   </shape>

@@ -3,11 +3,13 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <string>
 
 #include "chi2.h"
+#include "core/rng.h"
 #include "scene/bsdf.h"
 
 namespace haze::bsdftest {
@@ -65,6 +67,80 @@ inline int sampleMismatches(const BSDF& bsdf, const Vec3& wo, const BSDFSample& 
   for (int c = 0; c < 3; ++c)
     if (chi2::relDiff(s.weight[c], f[c] / pdf) > 1e-4) ++bad;
   return bad;
+}
+
+// --- a sampling routine against pdf() and eval() ---
+
+constexpr int kSamples = 300000;
+
+struct Stats {
+  chi2::MeanEstimate albedo[3];
+  double transmitted = 0;
+  Color evalIntegral;
+};
+
+// Polar cells for a whole-sphere test: fine near both poles' lobes and the mirror and
+// refraction directions, by mixing in the sample's own distribution.
+inline std::vector<double> edgesFrom(const std::vector<double>& cosines, int n) {
+  std::vector<double> sorted = cosines;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> e = chi2::uniformEdges(-1.0, 1.0, n / 2);
+  for (int k = 1; k < n / 2; ++k) e.push_back(sorted[sorted.size() * size_t(k) / size_t(n / 2)]);
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end(), [](double a, double b) { return b - a < 1e-4; }),
+          e.end());
+  e.front() = -1.0;
+  e.back() = 1.0;
+  return e;
+}
+
+// Samples the BSDF from wo in `mode`; checks every sample against pdf() and eval(),
+// chi-square tests the directions, and returns the mean weights and eval's integral.
+inline Stats checkSampling(const BSDF& bsdf, const Vec3& wo, TransportMode mode, uint64_t seed,
+                           const std::string& what, bool chiSquare = true,
+                           unsigned lobes = kAllLobes) {
+  Stats st;
+  Rng rng(seed);
+  std::vector<Vec3> dirs;
+  dirs.reserve(kSamples);
+  int bad = 0, failed = 0, wrongSide = 0;
+  const BSDFContext ctx(mode, lobes);
+  for (int i = 0; i < kSamples; ++i) {
+    BSDFSample s;
+    if (!bsdf.sample(wo, rng.next2D(), rng.next1D(), ctx, s)) {
+      ++failed;
+      for (auto& a : st.albedo) a.add(0);
+      continue;
+    }
+    if (s.delta) ADD_FAILURE() << what << ": a delta sample from a rough BSDF";
+    if ((s.wi.z * wo.z < 0) != s.transmitted) ++wrongSide;
+    st.transmitted += s.transmitted;
+    bad += sampleMismatches(bsdf, wo, s, ctx);
+    for (int c = 0; c < 3; ++c) st.albedo[c].add(s.weight[c]);
+    dirs.push_back(s.wi);
+  }
+  EXPECT_EQ(bad, 0) << what << ": pdf or weight of sample() disagrees with pdf() / eval()";
+  EXPECT_EQ(wrongSide, 0) << what << ": 'transmitted' disagrees with the side of wi";
+  st.transmitted /= kSamples;
+  std::vector<double> cosines;
+  for (const Vec3& d : dirs) cosines.push_back(d.z);
+  if (chiSquare) {
+    chi2::SphereTest t(Frame(), edgesFrom(cosines, 40), 40);
+    for (const Vec3& d : dirs) t.add(d);
+    t.addOther(failed);
+    t.computeExpected([&](const Vec3& w) { return bsdf.pdf(wo, w, ctx); });
+    chi2::expectPassed(t.run(), what);
+  }
+  for (int c = 0; c < 3; ++c)
+    st.evalIntegral[c] =
+        float(chi2::integrateSphere([&](const Vec3& w) { return bsdf.eval(wo, w, ctx)[c]; },
+                                    Frame(), edgesFrom(cosines, 40), 1e-6));
+  // The mean weight estimates the integral of eval: both are the directional albedo.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(st.albedo[c].mean(), st.evalIntegral[c],
+                4 * st.albedo[c].standardError() + 2e-3 * st.evalIntegral[c] + 1e-5)
+        << what << " channel " << c;
+  return st;
 }
 
 }  // namespace haze::bsdftest

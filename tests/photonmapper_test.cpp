@@ -274,13 +274,12 @@ TEST(PhotonMapper, CausticsThroughGlassAgreeWithVolPath) {
   EXPECT_LT(std::abs(d.meanBias), 0.03 * refMean);
 }
 
-TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
-  // A rough gold sphere (GGX, alpha 0.2) on a rough plastic floor under a spot light in
-  // fog (tests/data/glossy_fog.xml, 16x16): camera paths continue through the glossy
-  // lobes, photons are stored only where there is a diffuse lobe (the floor) and read
-  // through it.
-  auto scene =
-      loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/glossy_fog.xml", {{"res", "16"}});
+// A sphere on a floor under a spot light in fog (16x16): camera paths continue through
+// the glossy lobes, photons are stored only where there is a diffuse lobe and read
+// through it. The photon mapper against volpath over the image and over the pixels that
+// see the sphere; `photonsOnSphere` says whether the sphere's BSDF has a diffuse lobe.
+void expectSphereInFogAgrees(const std::string& file, bool photonsOnSphere, const char* label) {
+  auto scene = loadScene(std::string(HAZE_SOURCE_DIR) + "/tests/data/" + file, {{"res", "16"}});
   Properties vp("integrator", "volpath", {});
   VolPathIntegrator volpath(vp);
   test::StatImage ref = test::renderStats(*scene, volpath, 16384, 1);
@@ -290,10 +289,8 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
     s.causticPhotons = 0;
     s.glossySamples = 4;
   });
-  // Means over the image and over the pixels that see the sphere (everything there
-  // arrives through the glossy lobe). The photon map's error is correlated over the
-  // image (one photon set per render), so its standard error comes from the spread of
-  // independent renders.
+  // The photon map's error is correlated over the image (one photon set per render), so
+  // its standard error comes from the spread of independent renders.
   std::vector<bool> seesSphere;
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x) {
@@ -323,7 +320,7 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
     }
     all.pm.add(a);
     sphere.pm.add(b);
-    if (k > 0) continue;
+    if (k > 0 || photonsOnSphere) continue;
     // No photon on the sphere (its BSDF has no diffuse lobe); the floor holds them all.
     const Vec3 centre(0, 0.7f, 0);
     size_t onSphere = 0, onFloor = 0;
@@ -341,12 +338,23 @@ TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
     return std::sqrt(r.refVar + se * se) / r.ref;
   };
   std::printf(
-      "[ figures  ] glossy fog: photon map vs volpath, image mean %+.2f%% (standard error "
+      "[ figures  ] %s: photon map vs volpath, image mean %+.2f%% (standard error "
       "%.2f%%), the sphere's %d pixels %+.2f%% (%.2f%%)\n",
-      100 * rel(all), 100 * sigma(all), sphere.n, 100 * rel(sphere), 100 * sigma(sphere));
+      label, 100 * rel(all), 100 * sigma(all), sphere.n, 100 * rel(sphere), 100 * sigma(sphere));
   // Within 4 standard errors, plus 2% for the density estimation's blur.
   EXPECT_LT(std::abs(rel(all)), 4 * sigma(all) + 0.02);
   EXPECT_LT(std::abs(rel(sphere)), 4 * sigma(sphere) + 0.02);
+}
+
+TEST(PhotonMapper, GlossySurfacesInFogAgreeWithVolPath) {
+  // A rough gold sphere (GGX, alpha 0.2) on a rough plastic floor (tests/data/glossy_fog.xml).
+  expectSphereInFogAgrees("glossy_fog.xml", false, "glossy fog");
+}
+
+TEST(PhotonMapper, PrincipledSurfacesInFogAgreeWithVolPath) {
+  // Mitsuba 3's principled BSDF: a metallic, clearcoated, sheened sphere on a rough floor
+  // (tests/data/principled_fog.xml); both have diffuse and glossy lobes.
+  expectSphereInFogAgrees("principled_fog.xml", true, "principled fog");
 }
 
 // The samples a pass (passSamples): all those asked for (--spp, else the sampleCount) in

@@ -20,77 +20,6 @@ namespace {
 using namespace bsdftest;
 using Type = MicrofacetDistribution::Type;
 
-constexpr int kSamples = 300000;
-
-struct Stats {
-  chi2::MeanEstimate albedo[3];
-  double transmitted = 0;
-  Color evalIntegral;
-};
-
-// Polar cells for a whole-sphere test: fine near both poles' lobes and the mirror and
-// refraction directions, by mixing in the sample's own distribution.
-std::vector<double> edgesFrom(const std::vector<double>& cosines, int n) {
-  std::vector<double> sorted = cosines;
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<double> e = chi2::uniformEdges(-1.0, 1.0, n / 2);
-  for (int k = 1; k < n / 2; ++k) e.push_back(sorted[sorted.size() * size_t(k) / size_t(n / 2)]);
-  std::sort(e.begin(), e.end());
-  e.erase(std::unique(e.begin(), e.end(), [](double a, double b) { return b - a < 1e-4; }),
-          e.end());
-  e.front() = -1.0;
-  e.back() = 1.0;
-  return e;
-}
-
-// Samples the BSDF from wo in `mode`; checks every sample against pdf() and eval(),
-// chi-square tests the directions, and returns the mean weights and eval's integral.
-Stats check(const BSDF& bsdf, const Vec3& wo, TransportMode mode, uint64_t seed,
-            const std::string& what, bool chiSquare = true) {
-  Stats st;
-  Rng rng(seed);
-  std::vector<Vec3> dirs;
-  dirs.reserve(kSamples);
-  int bad = 0, failed = 0, wrongSide = 0;
-  const BSDFContext ctx(mode);
-  for (int i = 0; i < kSamples; ++i) {
-    BSDFSample s;
-    if (!bsdf.sample(wo, rng.next2D(), rng.next1D(), ctx, s)) {
-      ++failed;
-      for (auto& a : st.albedo) a.add(0);
-      continue;
-    }
-    if (s.delta) ADD_FAILURE() << what << ": a delta sample from a rough BSDF";
-    if ((s.wi.z * wo.z < 0) != s.transmitted) ++wrongSide;
-    st.transmitted += s.transmitted;
-    bad += sampleMismatches(bsdf, wo, s, ctx);
-    for (int c = 0; c < 3; ++c) st.albedo[c].add(s.weight[c]);
-    dirs.push_back(s.wi);
-  }
-  EXPECT_EQ(bad, 0) << what << ": pdf or weight of sample() disagrees with pdf() / eval()";
-  EXPECT_EQ(wrongSide, 0) << what << ": 'transmitted' disagrees with the side of wi";
-  st.transmitted /= kSamples;
-  std::vector<double> cosines;
-  for (const Vec3& d : dirs) cosines.push_back(d.z);
-  if (chiSquare) {
-    chi2::SphereTest t(Frame(), edgesFrom(cosines, 40), 40);
-    for (const Vec3& d : dirs) t.add(d);
-    t.addOther(failed);
-    t.computeExpected([&](const Vec3& w) { return bsdf.pdf(wo, w, ctx); });
-    chi2::expectPassed(t.run(), what);
-  }
-  for (int c = 0; c < 3; ++c)
-    st.evalIntegral[c] =
-        float(chi2::integrateSphere([&](const Vec3& w) { return bsdf.eval(wo, w, ctx)[c]; },
-                                    Frame(), edgesFrom(cosines, 40), 1e-6));
-  // The mean weight estimates the integral of eval: both are the directional albedo.
-  for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR(st.albedo[c].mean(), st.evalIntegral[c],
-                4 * st.albedo[c].standardError() + 2e-3 * st.evalIntegral[c] + 1e-5)
-        << what << " channel " << c;
-  return st;
-}
-
 const Color kEta(0.2f, 0.92f, 1.1f), kK(3.9f, 2.45f, 2.14f);
 
 TEST(RoughConductorBSDF, SamplingEnergyReciprocity) {
@@ -103,11 +32,11 @@ TEST(RoughConductorBSDF, SamplingEnergyReciprocity) {
       for (float cosO : {0.8f, 0.15f}) {
         std::string what = fmt::format("roughconductor {} cos_o={}", d.describe(), cosO);
         Vec3 wo = dirFromCos(cosO, 0.3 + k);
-        Stats st = check(metal, wo, TransportMode::Radiance, mixSeed(901, k++), what);
+        Stats st = checkSampling(metal, wo, TransportMode::Radiance, mixSeed(901, k++), what);
         // Furnace: with F = 1 the albedo is the unmasked fraction, at most 1, and near 1
         // when smooth and steep.
-        Stats w =
-            check(white, wo, TransportMode::Radiance, mixSeed(902, k), what + " white", false);
+        Stats w = checkSampling(white, wo, TransportMode::Radiance, mixSeed(902, k),
+                                what + " white", false);
         EXPECT_LE(w.albedo[0].mean(), 1.0 + 4 * w.albedo[0].standardError()) << what;
         // (GGX's long tails send several percent below the horizon even at alpha = 0.2.)
         if (type == Type::Beckmann && au <= 0.2f && av <= 0.2f && cosO > 0.3f) {
@@ -145,8 +74,8 @@ TEST(RoughDielectricBSDF, SamplingEnergyAdjoint) {
           wo.z *= side;
           for (TransportMode mode : {TransportMode::Importance, TransportMode::Radiance}) {
             // The sampling is the same in both modes: one chi-square test.
-            Stats st = check(glass, wo, mode, mixSeed(911, k++, int(mode)), what,
-                             mode == TransportMode::Importance);
+            Stats st = checkSampling(glass, wo, mode, mixSeed(911, k++, int(mode)), what,
+                                     mode == TransportMode::Importance);
             // Importance is flux: at most what arrives, near all of it when smooth.
             if (mode == TransportMode::Importance) {
               EXPECT_LE(st.albedo[0].mean(), 1.0 + 4 * st.albedo[0].standardError()) << what;
@@ -198,9 +127,9 @@ TEST(RoughPlasticBSDF, SamplingEnergyReciprocity) {
       for (float cosO : {0.9f, 0.4f}) {
         std::string what = fmt::format("roughplastic {} cos_o={}", d.describe(), cosO);
         Vec3 wo = dirFromCos(cosO, 1.3 + k);
-        check(plastic, wo, TransportMode::Radiance, mixSeed(931, k++), what);
-        Stats w =
-            check(white, wo, TransportMode::Radiance, mixSeed(932, k), what + " white", false);
+        checkSampling(plastic, wo, TransportMode::Radiance, mixSeed(931, k++), what);
+        Stats w = checkSampling(white, wo, TransportMode::Radiance, mixSeed(932, k),
+                                what + " white", false);
         EXPECT_LE(w.albedo[1].mean(), 1.0 + 4 * w.albedo[1].standardError()) << what;
         // A nearly smooth white plastic loses little (the smooth one loses nothing).
         if (alpha < 0.1f) {
@@ -260,8 +189,8 @@ TEST(RoughDiffuseBSDF, SamplingEnergyAndClosedForms) {
       RoughDiffuseBSDF bsdf(R, alpha, fast);
       std::string what = fmt::format("roughdiffuse alpha={} fast={}", alpha, fast);
       for (float cosO : {0.9f, 0.3f}) {
-        Stats st =
-            check(bsdf, dirFromCos(cosO, 0.5), TransportMode::Radiance, mixSeed(941, k++), what);
+        Stats st = checkSampling(bsdf, dirFromCos(cosO, 0.5), TransportMode::Radiance,
+                                 mixSeed(941, k++), what);
         for (int c = 0; c < 3; ++c) EXPECT_LE(st.albedo[c].mean(), 1.0) << what;
       }
       // alpha = 0 is Lambert.

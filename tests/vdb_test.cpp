@@ -144,17 +144,14 @@ TEST_F(VdbTest, BadVdbFilesAreOneLineErrors) {
       {writeGrid("negative.vdb", floatGrid("density", 0, -0.5f)), "-0.5"},
       {writeGrid("nan.vdb", floatGrid("density", 0, std::nanf(""))), "nan"},
       {writeGrid("background.vdb", floatGrid("density", 1, 2)), "background 1"},
-      {write("garbage.vdb", "not an OpenVDB file at all"), "cannot read OpenVDB file"},
+      {write("garbage.vdb", "not an OpenVDB file at all"), "is not an OpenVDB file"},
       {"missing.vdb", "not found"},
   };
-#ifndef __SANITIZE_ADDRESS__
-  // OpenVDB 10 reads a truncated file's block size from an unset variable (stack garbage:
-  // 0x7ffe... in the sanitizer build) and asks new[] for it; without ASan that throws
-  // bad_alloc, which haze reports, but ASan aborts on the request. Until haze checks a
-  // file's grid offsets against its size itself, the case runs without ASan only.
-  cases.push_back(
-      {write("truncated.vdb", good.substr(0, good.size() / 2)), "cannot read OpenVDB file"});
-#endif
+  // Truncated copies are refused from their grid offsets before OpenVDB reads them (it
+  // would read a block size from an unset variable, and leak what it had read).
+  for (size_t keep : {good.size() - 1, good.size() / 2, size_t(60), size_t(20), size_t(6)})
+    cases.push_back(
+        {write(fmt::format("truncated{}.vdb", keep), good.substr(0, keep)), "truncated"});
   for (const Case& c : cases) {
     std::string sc = vdbScene(std::filesystem::path(c.file).filename().string());
     expectError(sc, lineOf("filename"),

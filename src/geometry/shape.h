@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/vec.h"
 #include "geometry/mesh.h"
 
@@ -18,6 +19,7 @@ struct Shape {
   enum class Kind { Triangles, Sphere };
   Kind kind = Kind::Triangles;
   std::string id, type;  // scene-file id and plugin type ("obj", "sphere", ...)
+  SourceLoc loc;         // where the scene file declares it
   TriangleMesh mesh;     // Kind::Triangles
   Vec3 center;           // Kind::Sphere
   float radius = 1;

@@ -8,6 +8,7 @@ namespace haze::loader {
 // Mitsuba 3 spelling of a parameter in the plugin's table becomes that parameter.
 void toMitsuba06Names(PluginSpec& spec) {
   spec.mitsuba3 = true;
+  spec.params.props.useMitsuba3Spelling();
   const PluginInfo* info = findPlugin(spec.element, spec.type);
   if (!info) return;
   auto map = [&](const std::string& name) -> std::string {

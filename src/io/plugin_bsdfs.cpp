@@ -7,9 +7,11 @@
 #include <cstdlib>
 
 #include "io/plugins.h"
+#include "scene/blend_bsdf.h"
 #include "scene/bump_map.h"
 #include "scene/ior.h"
 #include "scene/mask_bsdf.h"
+#include "scene/principled.h"
 #include "scene/rough_bsdfs.h"
 
 namespace haze::loader {
@@ -233,6 +235,62 @@ std::shared_ptr<BSDF> roughPlastic(PluginSpec& s) {
   return std::make_shared<RoughPlasticBSDF>(dist, q.eta, q.d, q.r, q.nonlinear);
 }
 
+// Mitsuba 3's principled and principledthin: each weight a value or a texture in
+// [0, 1] (diff_trans in [0, 2]), the base colour any non-negative colour.
+PrincipledInputs principledInputs(PluginSpec& s, bool thin) {
+  const Properties& p = s.params.props;
+  auto weight = [&](const char* n, float def, float hi = 1.0f) {
+    return textureParam(s, n, Color(def), 0.0f, hi);
+  };
+  auto rate = [&](const char* n) { return p.getFloatInRange(n, 1.0f, 0.0f, 1e6f); };
+  PrincipledInputs in;
+  in.baseColor = textureParam(s, "base_color", Color(0.5f), 0.0f, kInfinity);
+  in.roughness = weight("roughness", 0.5f);
+  in.anisotropic = weight("anisotropic", 0.0f);
+  in.specTrans = weight("spec_trans", 0.0f);
+  in.specTint = weight("spec_tint", 0.0f);
+  in.sheen = weight("sheen", 0.0f);
+  in.sheenTint = weight("sheen_tint", 0.0f);
+  in.flatness = weight("flatness", 0.0f);
+  in.diffuseRate = rate("diffuse_reflectance_sampling_rate");
+  if (thin) {
+    in.diffTrans = weight("diff_trans", 0.0f, 2.0f);
+    in.etaThin = textureParam(s, "eta", Color(1.5f), 1e-3f, 1e3f);
+    in.specularRate = rate("specular_reflectance_sampling_rate");
+    in.specularTransRate = rate("specular_transmittance_sampling_rate");
+    in.diffuseTransRate = rate("diffuse_transmittance_sampling_rate");
+    return in;
+  }
+  in.metallic = weight("metallic", 0.0f);
+  in.clearcoat = weight("clearcoat", 0.0f);
+  in.clearcoatGloss = weight("clearcoat_gloss", 0.0f);
+  in.specularRate = rate("main_specular_sampling_rate");
+  in.clearcoatRate = rate("clearcoat_sampling_rate");
+  // Mitsuba 3 moves an index of 1 (or a specular of 0) off its value when the surface
+  // refracts, where it would make the interface vanish.
+  const bool refracts = hasTexture(s, "spec_trans") || in.specTrans.average().maxValue() > 0;
+  if (p.has("eta") && p.has("specular"))
+    p.fail("specular", "and 'eta' are both given: the index is one or the other (as in Mitsuba)");
+  if (p.has("eta")) {
+    in.eta = p.getFloatInRange("eta", 1.5f, 1e-3f, 1e3f);
+    if (refracts && in.eta == 1.0f) in.eta = 1.001f;
+  } else {
+    float specular = p.getFloatInRange("specular", 0.5f, 0.0f, 10.0f);
+    if (refracts && specular == 0) specular = 1e-3f;
+    // Burley 2015's specular, the reflectance at normal incidence over 0.08, as an index.
+    in.eta = 2.0f / (1.0f - std::sqrt(0.08f * specular)) - 1.0f;
+  }
+  return in;
+}
+
+std::shared_ptr<BSDF> principledBsdf(PluginSpec& s) {
+  return std::make_shared<PrincipledBSDF>(principledInputs(s, false));
+}
+
+std::shared_ptr<BSDF> principledThinBsdf(PluginSpec& s) {
+  return std::make_shared<PrincipledThinBSDF>(principledInputs(s, true));
+}
+
 // The one BSDF a wrapper (twosided, mask, bumpmap) holds, nested or referenced; `verb`
 // says what the wrapper does to it.
 std::shared_ptr<const BSDF> wrappedBsdf(PluginSpec& s, const char* verb) {
@@ -252,6 +310,27 @@ std::shared_ptr<BSDF> twoSided(PluginSpec& s) {
 std::shared_ptr<BSDF> mask(PluginSpec& s) {
   std::shared_ptr<const BSDF> inner = wrappedBsdf(s, "mask");
   return std::make_shared<MaskBSDF>(inner, textureParam(s, "opacity", Color(0.5f), 0, 1));
+}
+
+// blendbsdf: two BSDFs, nested or referenced, in order, and the weight of the second.
+std::shared_ptr<BSDF> blend(PluginSpec& s) {
+  std::vector<Child*> inner = takeChildren(s, "bsdf");
+  if (inner.size() != 2)
+    throwInput(inner.size() > 2 ? inner[2]->loc : s.loc,
+               "<bsdf type=\"blendbsdf\"> blends exactly two bsdfs (found {})", inner.size());
+  for (Child* c : inner) {
+    if (c->obj->nullBsdf) throwInput(c->loc, "<bsdf type=\"blendbsdf\"> cannot blend a null bsdf");
+    if (c->obj->bsdf->perturbsNormal())
+      throwInput(c->loc,
+                 "<bsdf type=\"blendbsdf\">: a bump or normal map inside a blend is not "
+                 "supported (haze keeps one shading normal per surface); put it around the "
+                 "blend");
+  }
+  if (!s.params.props.has("weight") && !hasTexture(s, "weight"))
+    throwInput(s.loc,
+               "<bsdf type=\"blendbsdf\"> needs a 'weight' (a value or a texture in [0, 1])");
+  return std::make_shared<BlendBSDF>(inner[0]->obj->bsdf, inner[1]->obj->bsdf,
+                                     textureParam(s, "weight", Color(0.5f), 0.0f, 1.0f));
 }
 
 // bumpmap: one nested BSDF and one displacement texture (of any name), as in Mitsuba.
@@ -282,9 +361,12 @@ const std::vector<BsdfRegistration>& bsdfRegistry() {
       {"roughconductor", roughConductor},
       {"plastic", plastic},
       {"roughplastic", roughPlastic},
+      {"principled", principledBsdf},
+      {"principledthin", principledThinBsdf},
       {"twosided", twoSided},
       {"mask", mask},
       {"bumpmap", bumpMap},
+      {"blendbsdf", blend},
       {"null", nullBsdf},
   };
   return r;

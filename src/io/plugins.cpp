@@ -172,6 +172,9 @@ std::shared_ptr<Object> Builder::build(PluginSpec& s) {
   for (const auto& c : s.children)
     if (!c.used)
       throwInput(c.loc, "<{} type=\"{}\"> cannot contain {}", s.element, s.type, childDesc(c));
+  if (o->shape) o->shape->loc = s.loc;
+  if (o->light) o->light->loc = s.loc;
+  if (o->camera) o->camera->loc = s.loc;
   return o;
 }
 

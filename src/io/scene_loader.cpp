@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/log.h"
+#include "io/medium_checks.h"
 #include "io/mitsuba_versions.h"
 #include "io/plugins.h"
 #include "io/xml_parse.h"
@@ -330,6 +331,7 @@ std::unique_ptr<Scene> load(const std::string& path, const std::string* text,
   }
   scene->filesRead = xml::takeFilesRead();
   scene->finalize();
+  checkMediumPlacement(*scene);
   if (!scene->camera) {
     logWarning(
         fmt::format("{}: no <sensor>; using a 45 degree perspective camera that sees the "

@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <mutex>
 
 #include "core/memory.h"
@@ -119,7 +122,85 @@ Transform fromVdb(const openvdb::math::Mat4d& m) {
   return Transform(r);
 }
 
+// Reads the fields of an OpenVDB file's header and grid descriptors (OpenVDB's file
+// format: io/Archive.cc's header, io/GridDescriptor.cc's descriptors), bounds-checked
+// against the file's size.
+class VdbLayoutReader {
+ public:
+  explicit VdbLayoutReader(const std::string& path) : in_(path, std::ios::binary | std::ios::ate) {
+    if (in_) size_ = int64_t(in_.tellg());
+    in_.seekg(0);
+  }
+  int64_t size() const { return size_; }
+  bool ok() const { return ok_; }
+  template <class T>
+  T read() {
+    T v{};
+    skipOrRead(reinterpret_cast<char*>(&v), sizeof(T));
+    return v;
+  }
+  void skip(int64_t n) { skipOrRead(nullptr, n); }
+  void skipString() { skip(read<uint32_t>()); }
+  void seek(int64_t pos) {
+    if (pos < 0 || pos > size_) ok_ = false;
+    if (ok_) in_.seekg(pos);
+    pos_ = pos;
+  }
+
+ private:
+  void skipOrRead(char* out, int64_t n) {
+    if (!ok_ || n < 0 || pos_ + n > size_) {
+      ok_ = false;
+      return;
+    }
+    if (out) {
+      in_.read(out, n);
+    } else {
+      in_.seekg(n, std::ios::cur);
+    }
+    pos_ += n;
+    if (!in_) ok_ = false;
+  }
+  std::ifstream in_;
+  int64_t size_ = 0, pos_ = 0;
+  bool ok_ = true;
+};
+
 }  // namespace
+
+std::string vdbLayoutProblem(const std::string& path) {
+  VdbLayoutReader r(path);
+  if (r.size() == 0) return "is empty";
+  if (r.read<int64_t>() != 0x56444220) return r.ok() ? "is not an OpenVDB file" : "is truncated";
+  const uint32_t version = r.read<uint32_t>();
+  if (version >= 211) r.skip(8);  // the library's version
+  bool offsets = true;
+  if (version >= 212) offsets = r.read<char>() != 0;
+  if (version >= 220 && version < 222) r.skip(1);  // the file-wide compression flag
+  r.skip(version >= 218 ? 36 : 16);                // the UUID
+  const int32_t metadata = r.read<int32_t>();
+  for (int32_t i = 0; r.ok() && i < metadata; ++i) {
+    r.skipString();  // name
+    r.skipString();  // type
+    r.skipString();  // value
+  }
+  if (!r.ok() || metadata < 0) return fmt::format("is truncated ({} bytes)", r.size());
+  if (!offsets) return "";  // a stream without grid offsets: OpenVDB reads it in order
+  const int32_t grids = r.read<int32_t>();
+  for (int32_t i = 0; r.ok() && i < grids; ++i) {
+    r.skipString();                      // the grid's unique name
+    r.skipString();                      // its type
+    if (version >= 216) r.skipString();  // the grid it instances
+    const int64_t grid = r.read<int64_t>(), block = r.read<int64_t>(), end = r.read<int64_t>();
+    if (!r.ok()) break;
+    if (grid < 0 || block < 0 || end < grid || block > end || end > r.size())
+      return fmt::format("is truncated or damaged: grid {} of {} ends at byte {}, the file has {}",
+                         i + 1, grids, end, r.size());
+    r.seek(end);
+  }
+  if (!r.ok() || grids < 0) return fmt::format("is truncated ({} bytes)", r.size());
+  return "";
+}
 
 std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::string& gridName,
                                             const Transform& toWorld, const SourceLoc& at,
@@ -128,6 +209,9 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
   // The grid in memory is at least as large as the file (more if it is compressed).
   std::string shortfall = fileMemoryShortfall(path, 1);
   if (!shortfall.empty()) throwInput(at, "OpenVDB file '{}' {}", path, shortfall);
+  // OpenVDB trusts a file's offsets (and leaks what it read of a truncated one): check them.
+  std::string layout = vdbLayoutProblem(path);
+  if (!layout.empty()) throwInput(at, "OpenVDB file '{}' {}", path, layout);
   openvdb::GridBase::Ptr base;
   std::vector<std::string> names;
   try {

@@ -22,6 +22,10 @@ std::shared_ptr<const Volume> readVdbVolume(const std::string& path, const std::
                                             const Transform& toWorld, const SourceLoc& at,
                                             VdbLookup lookup = VdbLookup::OpenVdb);
 
+// What is wrong with an OpenVDB file's header and grid descriptors ("" if nothing): a
+// file that is not one, or is shorter than its grids' offsets say (a truncated copy).
+std::string vdbLayoutProblem(const std::string& path);
+
 // Writes a one-channel grid as an OpenVDB float fog volume named `gridName`: each
 // non-zero value is an active voxel, and the index-to-world transform puts voxel
 // (i, j, k) where the .vol convention puts grid point (i, j, k). Throws

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "core/error.h"
 #include "core/rng.h"
 #include "core/transform.h"
 #include "core/vec.h"
@@ -65,6 +66,7 @@ class Camera {
   float focusDistance() const { return focus_; }
   const Shape* meterShape() const { return shape_.get(); }
   const Medium* medium = nullptr;
+  SourceLoc loc;  // where the scene file declares it
 
  private:
   Kind kind_;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/color.h"
+#include "core/error.h"
 #include "core/transform.h"
 #include "core/vec.h"
 
@@ -54,6 +55,7 @@ class Light {
 
   const Medium* medium = nullptr;  // the medium the light sits in
   std::string id;
+  SourceLoc loc;  // where the scene file declares it
 };
 
 class PointLight final : public Light {
@@ -83,6 +85,7 @@ class SpotLight final : public Light {
   std::string describe() const override;
   float falloff(float cosTheta) const;
   float cosCutoff() const { return cosCutoff_; }
+  const Vec3& position() const { return p_; }
 
  private:
   Vec3 p_;

@@ -58,6 +58,27 @@ std::vector<ParamInfo> plasticParams() {
           used("nonlinear", "boolean", "false", "internal scattering darkens the colour")};
 }
 
+// Mitsuba 3's principled BSDFs' inputs (each a value or a texture; a colour texture
+// given for a weight is read through its luminance).
+std::vector<ParamInfo> principledCommon() {
+  return {m3used("base_color", "spectrum or texture", "0.5", "the colour, >= 0"),
+          m3used("roughness", "float or texture", "0.5",
+                 "in [0, 1]: the specular lobes' GGX alpha is its square"),
+          m3used("anisotropic", "float or texture", "0",
+                 "in [0, 1]: alpha_u / alpha_v = 1 / (1 - 0.9 anisotropic)"),
+          m3used("spec_trans", "float or texture", "0",
+                 "in [0, 1]: the share of the specular lobe that refracts"),
+          m3used("spec_tint", "float or texture", "0",
+                 "in [0, 1]: tints the specular reflection towards the base colour"),
+          m3used("sheen", "float or texture", "0", "in [0, 1]: the grazing sheen lobe's weight"),
+          m3used("sheen_tint", "float or texture", "0",
+                 "in [0, 1]: tints the sheen towards the base colour"),
+          m3used("flatness", "float or texture", "0",
+                 "in [0, 1]: blends the diffuse towards Hanrahan-Krueger's flat subsurface look"),
+          m3used("diffuse_reflectance_sampling_rate", "float", "1",
+                 "the diffuse lobe's sampling weight (noise only)")};
+}
+
 }  // namespace
 
 void addBsdfs(TableBuilder& b) {
@@ -85,6 +106,34 @@ void addBsdfs(TableBuilder& b) {
               used("alpha", "float", "0.2", "RMS slope of the surface's facets, >= 0"),
               used("useFastApprox", "boolean", "false",
                    "Oren and Nayar's qualitative model instead of the full one")}));
+  b.add("bsdf", "principled",
+        join(principledCommon(),
+             {m3used("metallic", "float or texture", "0",
+                     "in [0, 1]: blends towards a metal tinted by the base colour"),
+              m3used("eta", "float", "1.5 (from specular)",
+                     "the interior over the exterior index; not with specular"),
+              m3used("specular", "float", "0.5",
+                     "the index as Burley's specular: eta = 2 / (1 - sqrt(0.08 specular)) - 1"),
+              m3used("clearcoat", "float or texture", "0", "in [0, 1]: the clearcoat's weight"),
+              m3used("clearcoat_gloss", "float or texture", "0",
+                     "in [0, 1]: the clearcoat's GTR1 alpha from 0.1 (0) to 0.001 (1)"),
+              m3used("main_specular_sampling_rate", "float", "1",
+                     "the specular lobe's sampling weight (noise only)"),
+              m3used("clearcoat_sampling_rate", "float", "1",
+                     "the clearcoat's sampling weight (noise only)")}),
+        S::Supported, "Mitsuba 3's principled BSDF (Burley 2012 and 2015), with its weights");
+  b.add("bsdf", "principledthin",
+        join(principledCommon(),
+             {m3used("eta", "float or texture", "1.5", "the sheet's index of refraction"),
+              m3used("diff_trans", "float or texture", "0",
+                     "in [0, 2]: the share of the diffuse light transmitted, times 2"),
+              m3used("specular_reflectance_sampling_rate", "float", "1",
+                     "the specular reflection's sampling weight (noise only)"),
+              m3used("specular_transmittance_sampling_rate", "float", "1",
+                     "the specular transmission's sampling weight (noise only)"),
+              m3used("diffuse_transmittance_sampling_rate", "float", "1",
+                     "the diffuse transmission's sampling weight (noise only)")}),
+        S::Supported, "Mitsuba 3's thin principled BSDF (Burley 2015, section 4)");
   b.add("bsdf", "twosided",
         join(bsdfCommon(), {child("bsdf", "bsdf", "the BSDF used on both sides")}));
   b.add("bsdf", "mask",
@@ -97,11 +146,16 @@ void addBsdfs(TableBuilder& b) {
                "the displacement: its luminance's gradient tilts the shading normal"),
          m3used("scale", "float", "1", "Mitsuba 3: factor on the displacement")},
         S::Supported, "Blinn's normal from the texture's central differences in uv");
+  b.add("bsdf", "blendbsdf",
+        join(bsdfCommon(),
+             {used("weight", "float or texture", "",
+                   "required, in [0, 1]: the second BSDF's share, (1 - weight) the first's"),
+              child("bsdf", "bsdf", "the two BSDFs blended, in order")}));
   b.add("bsdf", "null", bsdfCommon(), S::Supported, "an index-matched boundary (of a medium)");
   b.unsupported("bsdf",
                 {"coating", "roughcoating", "normalmap", "phong", "ward", "mixturebsdf",
-                 "blendbsdf", "difftrans", "hk", "irawan", "principled", "pplastic", "measured"},
-                "issue 14");
+                 "difftrans", "hk", "irawan", "pplastic", "measured"},
+                "not in haze");
 }
 
 }  // namespace haze::plugin_table

@@ -64,8 +64,8 @@ std::string Properties::pluginName() const { return fmt::format("<{} type=\"{}\"
 
 void Properties::set(const std::string& name, Kind kind, Value v, const SourceLoc& loc) {
   if (values_.count(name))
-    throwInput(loc, "parameter '{}' of {} is given twice (first at line {})", name, pluginName(),
-               values_[name].loc.line);
+    throwInput(loc, "parameter '{}' of {} is given twice (first at line {})", spelled(name),
+               pluginName(), values_[name].loc.line);
   values_[name] = Entry{kind, std::move(v), loc};
   order_.push_back(name);
 }
@@ -85,8 +85,15 @@ SourceLoc Properties::locOf(const std::string& name) const {
   return it == values_.end() ? loc_ : it->second.loc;
 }
 
+std::string Properties::spelled(const std::string& name) const {
+  if (!mitsuba3_) return name;
+  const ParamInfo* info = plugin_ ? plugin_->find(name) : nullptr;
+  return info ? mitsuba3NameOf(*info) : mitsuba3Name(name);
+}
+
 void Properties::fail(const std::string& name, const std::string& what) const {
-  throw InputError(locOf(name), fmt::format("{}: parameter '{}' {}", pluginName(), name, what));
+  throw InputError(locOf(name),
+                   fmt::format("{}: parameter '{}' {}", pluginName(), spelled(name), what));
 }
 
 const Properties::Entry* Properties::find(const std::string& name, Kind want) const {
@@ -234,7 +241,10 @@ void Properties::checkAllUsed(bool atLoad) const {
     std::vector<std::string> names;
     for (const auto& n : order_)
       if (!queried_.count(n)) names.push_back(n);
-    for (const auto& n : names) queried_.insert(n);
+    for (auto& n : names) {
+      queried_.insert(n);
+      n = spelled(n);
+    }
     if (!names.empty())
       logWarning(fmt::format("{}: {}: {} parameters haze does not know are ignored: {}", loc_.str(),
                              pluginName(), names.size(), fmt::join(names, ", ")));
@@ -248,14 +258,16 @@ void Properties::checkAllUsed(bool atLoad) const {
     if (info && info->use == ParamUse::Refused) fail(n, "is not supported: " + info->meaning);
     std::string msg;
     if (info) {
-      msg = fmt::format("{}: parameter '{}' is ignored ({})", pluginName(), n, info->meaning);
+      msg = fmt::format("{}: parameter '{}' is ignored ({})", pluginName(), spelled(n),
+                        info->meaning);
     } else {
       std::vector<std::string> allowed(queried_.begin(), queried_.end());
       if (plugin_)
         for (const auto& p : plugin_->params)
           if (p.use != ParamUse::Child && !queried_.count(p.name)) allowed.push_back(p.name);
-      std::string near = nearestName(n, allowed);
-      msg = fmt::format("{}: unknown parameter '{}'{}", pluginName(), n,
+      for (std::string& a : allowed) a = spelled(a);
+      std::string near = nearestName(spelled(n), allowed);
+      msg = fmt::format("{}: unknown parameter '{}'{}", pluginName(), spelled(n),
                         near.empty() ? "" : " (did you mean '" + near + "'?)");
     }
     if (atLoad) queried_.insert(n);  // reported now, not again by the integrator

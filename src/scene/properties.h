@@ -65,6 +65,11 @@ class Properties {
   void setPlugin(const PluginInfo* info) { plugin_ = info; }
   // Strict: a parameter haze does not read is an error instead of a warning.
   void setStrict(bool strict) { strict_ = strict; }
+  // Names in messages take Mitsuba 3's spelling (pixel_format, not pixelFormat): the
+  // spelling of the file the parameters came from.
+  void useMitsuba3Spelling() { mitsuba3_ = true; }
+  // A parameter's name as the scene file spells it.
+  std::string spelled(const std::string& name) const;
   bool strict() const { return strict_; }
   // The parameters nobody asked for: those the table marks ignored get a warning with
   // its reason, refused ones an error; unknown names a warning ("did you mean"). Strict,
@@ -97,6 +102,7 @@ class Properties {
   mutable std::set<std::string> queried_;
   const PluginInfo* plugin_ = nullptr;
   bool strict_ = false;
+  bool mitsuba3_ = false;
 };
 
 // The closest name to `name` among `candidates` by edit distance, or "" if none is close.

@@ -1,0 +1,194 @@
+#include "io/medium_checks.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include "core/log.h"
+
+namespace haze {
+
+namespace {
+
+std::string shapeName(const Shape& s) {
+  return fmt::format("<shape type=\"{}\"{}>", s.type, s.id.empty() ? "" : " id=\"" + s.id + "\"");
+}
+std::string mediumName(const Medium* m) {
+  if (!m) return "no medium";
+  return m->id.empty() ? "an unnamed medium" : fmt::format("medium '{}'", m->id);
+}
+
+// --- boundary faces in the plane of a surface ---
+
+// A plane n.x = d (n's first non-zero component positive) and the box of the faces in it.
+struct Plane {
+  Vec3 n;
+  float d = 0;
+  Bounds3 box;
+};
+
+std::optional<Plane> trianglePlane(const TriangleMesh& m, size_t t) {
+  const Vec3 &a = m.positions[m.indices[3 * t]], &b = m.positions[m.indices[3 * t + 1]],
+             &c = m.positions[m.indices[3 * t + 2]];
+  Vec3 n = cross(b - a, c - a);
+  float len = length(n);
+  if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
+  n = n / len;
+  float first = n.x != 0 ? n.x : (n.y != 0 ? n.y : n.z);
+  if (first < 0) n = -1.0f * n;
+  Plane p{n, dot(n, a), {}};
+  p.box.expand(a);
+  p.box.expand(b);
+  p.box.expand(c);
+  return p;
+}
+
+// Within distance eps of each other, and the boxes overlap by that much.
+bool samePlane(const Plane& a, const Plane& b, float eps) {
+  return std::abs(dot(a.n, b.n)) > 1.0f - 1e-5f && std::abs(a.d - b.d) <= eps;
+}
+bool boxesMeet(const Bounds3& a, const Bounds3& b, float eps) {
+  for (int k = 0; k < 3; ++k)
+    if (a.lo[k] > b.hi[k] + eps || b.lo[k] > a.hi[k] + eps) return false;
+  return true;
+}
+
+// The distinct planes of a null boundary's faces (none if it has more than `cap`: a
+// curved mesh, not a box). eps is the distance a ray is spawned off a surface.
+std::vector<Plane> boundaryPlanes(const Shape& s, float eps, size_t cap = 64) {
+  std::vector<Plane> planes;
+  if (s.kind != Shape::Kind::Triangles) return planes;
+  for (size_t t = 0; t < s.mesh.triangleCount(); ++t) {
+    std::optional<Plane> p = trianglePlane(s.mesh, t);
+    if (!p) continue;
+    bool merged = false;
+    for (Plane& q : planes)
+      if (samePlane(q, *p, eps)) {
+        q.box.expand(p->box);
+        merged = true;
+        break;
+      }
+    if (merged) continue;
+    if (planes.size() == cap) return {};
+    planes.push_back(*p);
+  }
+  return planes;
+}
+
+bool sharesAPlane(const Shape& surface, const std::vector<Plane>& planes, float eps) {
+  if (surface.kind != Shape::Kind::Triangles) return false;
+  for (size_t t = 0; t < surface.mesh.triangleCount(); ++t) {
+    std::optional<Plane> p = trianglePlane(surface.mesh, t);
+    if (!p) continue;
+    for (const Plane& q : planes)
+      if (samePlane(q, *p, eps) && boxesMeet(q.box, p->box, eps)) return true;
+  }
+  return false;
+}
+
+void checkCoplanarBoundaries(const Scene& scene) {
+  // A ray leaving a surface starts rayEpsilon off it: a surface closer than that to a
+  // boundary it crosses is behind the new ray's origin.
+  const float eps = std::max(rayEpsilon(scene.bounds.lo), rayEpsilon(scene.bounds.hi));
+  for (const Shape& b : scene.shapes) {
+    if (b.bsdf || !b.isMediumTransition()) continue;
+    std::vector<Plane> planes = boundaryPlanes(b, eps);
+    if (planes.empty()) continue;
+    for (const Shape& s : scene.shapes) {
+      if (&s == &b || !s.bsdf || !sharesAPlane(s, planes, eps)) continue;
+      logWarning(fmt::format(
+          "{}: {}, the boundary of {}, has a face in the plane of the surface {} at {}: a ray "
+          "that crosses the boundary there starts past the surface and slips through it "
+          "(the image darkens differently in each integrator); move the boundary off the "
+          "surface by more than {:.2g}",
+          b.loc.str(), shapeName(b), mediumName(b.interior ? b.interior : b.exterior), shapeName(s),
+          s.loc.str(), eps));
+    }
+  }
+}
+
+// --- sensors and emitters in media ---
+
+// What a ray from p along d finds first among the shapes that bound media (passing the
+// others): the medium on p's side of it and the shape, or nothing.
+struct Enclosure {
+  const Medium* medium = nullptr;
+  const Shape* shape = nullptr;
+};
+std::optional<Enclosure> firstBoundary(const Scene& scene, const Vec3& p, const Vec3& d) {
+  Ray r{p, d, kInfinity};
+  for (int hits = 0; hits < 256; ++hits) {
+    SurfaceHit hit;
+    if (!scene.accel.intersect(r, hit)) return std::nullopt;
+    const Shape& s = *hit.shape;
+    if (s.isMediumTransition()) {
+      // The interior is on the side opposite the normal: leaving along the normal.
+      const bool inside = dot(d, hit.ng) > 0;
+      return Enclosure{inside ? s.interior : s.exterior, &s};
+    }
+    r = spawnRay(hit, d);
+  }
+  return std::nullopt;
+}
+
+// The first boundary around p, in a spread of directions, whose side facing p holds
+// another medium than the declared one: every ray that reaches it from p carries the
+// declared medium there, and the boundary says otherwise. (Directions that meet no
+// boundary agree with any medium: a camera in endless fog is consistent.)
+std::optional<Enclosure> contradiction(const Scene& scene, const Vec3& p, const Medium* declared) {
+  static const Vec3 dirs[] = {{1, 0.013f, 0.021f},
+                              {-1, 0.017f, -0.011f},
+                              {0.019f, 1, 0.012f},
+                              {-0.014f, -1, 0.018f},
+                              {0.011f, -0.016f, 1},
+                              {0.015f, 0.012f, -1},
+                              {1, 1, 1},
+                              {-1, 1, -1},
+                              {1, -1, -1},
+                              {-1, -1, 1}};
+  for (const Vec3& d : dirs) {
+    std::optional<Enclosure> e = firstBoundary(scene, p, normalize(d));
+    if (e && e->medium != declared) return e;
+  }
+  return std::nullopt;
+}
+
+void checkDeclaredMedium(const Scene& scene, const std::string& what, const SourceLoc& loc,
+                         const Vec3& p, const Medium* declared) {
+  std::optional<Enclosure> e = contradiction(scene, p, declared);
+  if (!e) return;
+  logWarning(fmt::format(
+      "{}: {} is declared in {}, but {} at {} has {} on the side facing it: the integrators "
+      "that follow the medium from the camera and those that follow it from the lights will "
+      "disagree; declare the medium the shapes give, or enclose the point in a boundary of "
+      "the declared one",
+      loc.str(), what, mediumName(declared), shapeName(*e->shape), e->shape->loc.str(),
+      mediumName(e->medium)));
+}
+
+void checkSensorsAndEmitters(const Scene& scene) {
+  if (scene.camera && scene.camera->kind() != Camera::Kind::IrradianceMeter) {
+    const Camera& c = *scene.camera;
+    Vec3 eye = c.generateRay({0.5f * float(c.width()), 0.5f * float(c.height())}).o;
+    if (!c.loc.file.empty()) checkDeclaredMedium(scene, "the sensor", c.loc, eye, c.medium);
+  }
+  for (const auto& l : scene.lights) {
+    std::optional<Vec3> p;
+    if (const auto* point = dynamic_cast<const PointLight*>(l.get())) p = point->position();
+    if (const auto* spot = dynamic_cast<const SpotLight*>(l.get())) p = spot->position();
+    if (p && !l->loc.file.empty()) checkDeclaredMedium(scene, "the emitter", l->loc, *p, l->medium);
+  }
+}
+
+}  // namespace
+
+void checkMediumPlacement(const Scene& scene) {
+  if (scene.media.empty()) return;
+  checkCoplanarBoundaries(scene);
+  checkSensorsAndEmitters(scene);
+}
+
+}  // namespace haze

@@ -1,0 +1,81 @@
+// The load-time checks of medium placement (io/medium_checks.h): a fog box whose face
+// lies in the floor's plane, and a sensor or emitter declared in a medium that the shapes
+// around it contradict, each one warning with FILE:LINE of both elements; the consistent
+// versions of the same scenes load without them.
+#include <gtest/gtest.h>
+
+#include "loader_fixture.h"
+
+namespace haze {
+namespace {
+
+using test::LoaderTest;
+
+// A fog box (interior fog, null boundary) over a floor, a camera and a spot light.
+// $boxY is the box's centre height (its half size is 1): 1 puts its bottom face in the
+// floor's plane. $camMedium and $lightMedium are ref elements or nothing.
+std::string fogBoxScene(const std::string& boxY, const std::string& cameraZ,
+                        const std::string& cameraMedium, const std::string& lightMedium) {
+  return fmt::format(R"(<medium type="homogeneous" id="fog">
+  <rgb name="sigmaS" value="0.5"/><rgb name="sigmaA" value="0.1"/>
+</medium>
+<sensor type="perspective">
+  <transform name="toWorld"><lookat origin="0, 1, {}" target="0, 0.5, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film>
+  {}
+</sensor>
+<emitter type="spot">
+  <transform name="toWorld"><lookat origin="0, 1.5, 0" target="0, 0, 0" up="0, 0, 1"/></transform>
+  {}
+</emitter>
+<shape type="rectangle" id="floor">
+  <transform name="toWorld"><scale value="3"/><rotate x="1" angle="-90"/></transform>
+  <bsdf type="diffuse"/>
+</shape>
+<shape type="cube" id="box">
+  <transform name="toWorld"><translate y="{}"/></transform>
+  <ref name="interior" id="fog"/>
+</shape>)",
+                     cameraZ, cameraMedium, lightMedium, boxY);
+}
+
+TEST_F(LoaderTest, BoundaryFaceInAFloorsPlaneWarnsWithBothLines) {
+  std::string body = fogBoxScene("1", "0.5", "<ref id=\"fog\"/>", "<ref id=\"fog\"/>");
+  std::string err = warningsOf(body);
+  std::string path = (dir_ / "scene.xml").string();
+  EXPECT_NE(err.find(fmt::format("{}:{}: <shape type=\"cube\" id=\"box\">, the boundary of "
+                                 "medium 'fog', has a face in the plane of the surface "
+                                 "<shape type=\"rectangle\" id=\"floor\"> at {}:{}",
+                                 path, lineOf("id=\"box\""), path, lineOf("id=\"floor\""))),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // Ten centimetres lower, the boundary and the floor no longer meet.
+  EXPECT_EQ(warningsOf(fogBoxScene("0.9", "0.5", "<ref id=\"fog\"/>", "<ref id=\"fog\"/>")), "");
+}
+
+TEST_F(LoaderTest, DeclaredMediaThatTheShapesContradictWarn) {
+  std::string path = (dir_ / "scene.xml").string();
+  // The camera outside the box but declared in its fog: the box's outside says no medium.
+  std::string err = warningsOf(fogBoxScene("0.9", "4", "<ref id=\"fog\"/>", "<ref id=\"fog\"/>"));
+  EXPECT_NE(err.find(fmt::format("{}:{}: the sensor is declared in medium 'fog', but <shape "
+                                 "type=\"cube\" id=\"box\"> at {}:{} has no medium on the side "
+                                 "facing it",
+                                 path, lineOf("<sensor"), path, lineOf("id=\"box\""))),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // The light inside the box but declared in no medium.
+  err = warningsOf(fogBoxScene("0.9", "0.5", "<ref id=\"fog\"/>", ""));
+  EXPECT_NE(err.find(fmt::format("{}:{}: the emitter is declared in no medium, but <shape "
+                                 "type=\"cube\" id=\"box\"> at {}:{} has medium 'fog' on the "
+                                 "side facing it",
+                                 path, lineOf("<emitter"), path, lineOf("id=\"box\""))),
+            std::string::npos)
+      << err;
+  // Outside the box and in no medium: consistent.
+  EXPECT_EQ(warningsOf(fogBoxScene("0.9", "4", "", "<ref id=\"fog\"/>")), "");
+}
+
+}  // namespace
+}  // namespace haze
