@@ -1,7 +1,10 @@
-// The Mitsuba 3 plugins that scenes exported from Blender use, as the loader reads them:
-// principled and principledthin (their parameters, defaults, textures and errors).
+// The Mitsuba 3 plugins and rules real files use, as the loader reads them: principled
+// and principledthin (their parameters, defaults, textures and errors), blendbsdf, grids
+// sampled at their cells' centres with wrap modes, a homogeneous medium whose albedo is a
+// volume, has_spectral_extinction, messages in the file's spelling.
 #include <gtest/gtest.h>
 
+#include "io/vol_io.h"
 #include "loader_fixture.h"
 
 namespace haze {
@@ -85,6 +88,102 @@ TEST_F(LoaderTest, Mitsuba3FilesAreAnsweredInTheirSpelling) {
   std::string bad =
       mitsuba3Scene("<bsdf type=\"dielectric\">\n<float name=\"int_ior\" value=\"-1\"/>\n</bsdf>");
   expectError(write("bad.xml", bad), lineIn(bad, "int_ior"), {"parameter 'int_ior'", "positive"});
+}
+
+TEST_F(LoaderTest, BlendBsdfTakesTwoBsdfsAndAWeight) {
+  auto s = loadScene(write("b.xml", mitsuba3Scene(R"(
+  <bsdf type="blendbsdf" id="b">
+    <float name="weight" value="0.25"/>
+    <bsdf type="diffuse"/>
+    <bsdf type="conductor"/>
+  </bsdf>
+  <shape type="sphere"><ref id="b"/></shape>)")));
+  EXPECT_NE(s->bsdfs.back()->describe().find("blendbsdf weight="), std::string::npos);
+  auto expectAt = [&](const std::string& body, const std::string& marker,
+                      const std::vector<std::string>& needles) {
+    std::string text = mitsuba3Scene(body);
+    expectError(write("bad.xml", text), lineIn(text, marker), needles);
+  };
+  expectAt("<bsdf type=\"blendbsdf\">\n<bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/>\n</bsdf>",
+           "type=\"blendbsdf\"", {"needs a 'weight'"});
+  expectAt(
+      "<bsdf type=\"blendbsdf\">\n<float name=\"weight\" value=\"0.5\"/>\n"
+      "<bsdf type=\"diffuse\"/>\n</bsdf>",
+      "type=\"blendbsdf\"", {"exactly two bsdfs (found 1)"});
+  expectAt(
+      "<bsdf type=\"blendbsdf\">\n<float name=\"weight\" value=\"1.5\"/>\n"
+      "<bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/>\n</bsdf>",
+      "name=\"weight\"", {"weight", "[0, 1]"});
+}
+
+// A 2 x 1 x 1 grid of the values 0 and 1: Mitsuba 3 puts them at the centres of the unit
+// cube's two halves (x = 0.25 and 0.75) and wraps lookups past them.
+TEST_F(LoaderTest, Mitsuba3GridsSampleCellCentresAndWrap) {
+  GridData g;
+  g.nx = 2;
+  g.ny = g.nz = 1;
+  g.box = Bounds3{Vec3(0.0f), Vec3(1.0f)};
+  g.values = {0.0f, 1.0f};
+  writeVol((dir_ / "a.vol").string(), g);
+  auto albedoAt = [&](const std::string& extra, float x) {
+    auto s = loadScene(write("g.xml", mitsuba3Scene(fmt::format(R"(
+  <medium type="homogeneous">
+    <float name="sigma_t" value="2"/>
+    <volume type="gridvolume" name="albedo"><string name="filename" value="a.vol"/>{}</volume>
+  </medium>)",
+                                                                extra))));
+    const Medium& m = *s->media.at(0);
+    EXPECT_FLOAT_EQ(m.sigmaT({x, 0.5f, 0.5f}).g, 2.0f);  // the extinction stays constant
+    return m.sigmaS({x, 0.5f, 0.5f}).g / 2.0f;
+  };
+  EXPECT_NEAR(albedoAt("", 0.25f), 0.0f, 1e-6f);
+  EXPECT_NEAR(albedoAt("", 0.5f), 0.5f, 1e-6f);
+  EXPECT_NEAR(albedoAt("", 0.75f), 1.0f, 1e-6f);
+  EXPECT_NEAR(albedoAt("", 0.1f), 0.0f, 1e-6f);  // clamp: the outer value
+  EXPECT_NEAR(albedoAt("", 3.9f), 1.0f, 1e-6f);
+  const std::string repeat = "<string name=\"wrap_mode\" value=\"repeat\"/>";
+  EXPECT_NEAR(albedoAt(repeat, 0.1f), 0.3f, 1e-5f);   // between the last value and the first
+  EXPECT_NEAR(albedoAt(repeat, 2.25f), 0.0f, 1e-5f);  // the grid tiles space
+  const std::string mirror = "<string name=\"wrap_mode\" value=\"mirror\"/>";
+  EXPECT_NEAR(albedoAt(mirror, 1.1f), 1.0f, 1e-5f);
+  EXPECT_NEAR(albedoAt(mirror, 1.5f), 0.5f, 1e-5f);
+  const std::string nearest = "<string name=\"filter_type\" value=\"nearest\"/>";
+  EXPECT_NEAR(albedoAt(nearest, 0.55f), 1.0f, 1e-6f);
+  EXPECT_NEAR(albedoAt(nearest, 0.45f), 0.0f, 1e-6f);
+}
+
+TEST_F(LoaderTest, HomogeneousMediumTakesConstantVolumesAndTheExtinctionHint) {
+  auto s = loadScene(write("c.xml", mitsuba3Scene(R"(
+  <medium type="homogeneous">
+    <volume type="constvolume" name="sigma_t"><rgb name="value" value="1, 2, 3"/></volume>
+    <volume type="constvolume" name="albedo"><float name="value" value="0.5"/></volume>
+  </medium>)")));
+  const Medium& m = *s->media.at(0);
+  EXPECT_EQ(m.sigmaT({}), Color(1.0f, 2.0f, 3.0f));
+  EXPECT_EQ(m.sigmaS({}), Color(0.5f, 1.0f, 1.5f));
+  // has_spectral_extinction false promises a grey sigma_t: a warning where it is not.
+  auto hint = [&](const char* sigmaT) {
+    return warningsOfFile(write("h.xml", mitsuba3Scene(fmt::format(R"(
+  <medium type="homogeneous">
+    <rgb name="sigma_t" value="{}"/>
+    <boolean name="has_spectral_extinction" value="false"/>
+  </medium>)",
+                                                                   sigmaT))));
+  };
+  EXPECT_NE(hint("1, 2, 3").find("has_spectral_extinction is false, but sigma_t (1, 2, 3)"),
+            std::string::npos);
+  EXPECT_EQ(hint("2, 2, 2").find("has_spectral_extinction"), std::string::npos);
+  // A spatially varying sigma_t belongs to a heterogeneous medium.
+  GridData g;
+  g.nx = g.ny = g.nz = 1;
+  g.box = Bounds3{Vec3(0.0f), Vec3(1.0f)};
+  g.values = {1.0f};
+  writeVol((dir_ / "s.vol").string(), g);
+  std::string text = mitsuba3Scene(R"(<medium type="homogeneous">
+    <volume type="gridvolume" name="sigma_t"><string name="filename" value="s.vol"/></volume>
+  </medium>)");
+  expectError(write("bad.xml", text), lineIn(text, "name=\"sigma_t\""),
+              {"sigma_t", "heterogeneous medium"});
 }
 
 }  // namespace

@@ -229,7 +229,19 @@ void Builder::buildGridVolume(PluginSpec& s, Object& o) {
     logWarning(fmt::format("{}: volume file '{}': {} values below 0 (the lowest {}) are taken as 0",
                            at.str(), name, n, lo));
   }
-  o.volume = std::make_shared<GridVolume>(std::move(grid), toWorld, name);
+  // Mitsuba 3 samples a grid as a texture: values at the cells' centres, wrapped past them.
+  GridLayout layout = s.mitsuba3 ? GridLayout::Cells : GridLayout::Nodes;
+  std::string wrap = "clamp";
+  bool nearest = false;
+  if (s.mitsuba3) {
+    wrap = p.getEnum("wrap_mode", "clamp", {"clamp", "repeat", "mirror"});
+    nearest = p.getEnum("filter_type", "trilinear", {"trilinear", "nearest"}) == "nearest";
+  }
+  o.volume = std::make_shared<GridVolume>(std::move(grid), toWorld, name, layout,
+                                          wrap == "repeat"   ? GridWrap::Repeat
+                                          : wrap == "mirror" ? GridWrap::Mirror
+                                                             : GridWrap::Clamp,
+                                          nearest);
 }
 
 void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
@@ -278,8 +290,41 @@ void Builder::buildHeterogeneous(PluginSpec& s, Object& o) {
   scene_.media.push_back(m);
 }
 
+// Mitsuba 3 reads a homogeneous medium's albedo and sigma_t as volumes: a constvolume
+// stands for its value; an albedo grid is returned (the medium's extinction stays
+// constant, its albedo varies).
+std::shared_ptr<const Volume> homogeneousVolumes(PluginSpec& s) {
+  std::shared_ptr<const Volume> albedoGrid;
+  for (Child* c : takeChildren(s, "volume")) {
+    if (c->name != "albedo" && c->name != "sigmaT")
+      throwInput(c->loc,
+                 "<medium type=\"homogeneous\"> takes volumes named \"albedo\" and \"sigma_t\" "
+                 "(this one is named \"{}\")",
+                 c->name);
+    const std::string shown = c->name == "sigmaT" ? "sigma_t" : c->name;
+    if (s.params.props.has(c->name))
+      throwInput(c->loc, "<medium type=\"homogeneous\">: '{}' is given as a value and as a volume",
+                 shown);
+    const Volume& v = *c->obj->volume;
+    if (dynamic_cast<const ConstVolume*>(&v)) {
+      s.params.props.replace(c->name, Properties::Kind::Color, v.lookupColor(Vec3(0.0f)), c->loc);
+    } else if (c->name == "albedo") {
+      albedoGrid = c->obj->volume;
+    } else {
+      throwInput(c->loc,
+                 "<medium type=\"homogeneous\">: sigma_t given as {} varies in space: that is a "
+                 "heterogeneous medium (give it as its density)",
+                 v.describe());
+    }
+  }
+  return albedoGrid;
+}
+
 void Builder::buildHomogeneous(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
+  const std::shared_ptr<const Volume> albedoGrid = homogeneousVolumes(s);
+  if (albedoGrid && !p.has("albedo"))  // a placeholder, the grid checked and used below
+    s.params.props.replace("albedo", Properties::Kind::Float, 0.5, s.loc);
   if (p.has("material"))
     p.fail("material",
            "names a medium material: named medium materials are not supported; "
@@ -310,9 +355,36 @@ void Builder::buildHomogeneous(PluginSpec& s, Object& o) {
                "<medium type=\"homogeneous\"> needs sigmaS and sigmaA, or sigmaT and albedo");
   }
   float scale = p.getFloatInRange("scale", 1.0f, 0.0f, 1e30f);
+  // Mitsuba 3's promise that the extinction is grey (false): its volpath then samples
+  // and weighs distances by one channel, which is right only when it is.
+  const Color sigmaT = sigmaS + sigmaA;
+  if (!p.getBool("has_spectral_extinction", true) && sigmaT.minValue() != sigmaT.maxValue())
+    logWarning(
+        fmt::format("{}: has_spectral_extinction is false, but sigma_t ({}, {}, {}) is "
+                    "coloured: haze renders the coloured extinction (Mitsuba 3 would not)",
+                    p.locOf("has_spectral_extinction").str(), sigmaT.r, sigmaT.g, sigmaT.b));
   // Mitsuba's Medium takes a g of the medium itself as a similarity relation: the
   // scattering coefficient becomes sigmaS (1 - g) (the phase function stays as given).
   sigmaS = sigmaS * (1.0f - p.getFloatInRange("g", 0.0f, -1.0f, 1.0f, true, true));
+  if (albedoGrid) {
+    auto [lo, hi] = albedoGrid->valueRange();
+    if (!(lo >= 0 && hi <= 1))
+      throwInput(s.loc,
+                 "<medium type=\"homogeneous\">: the albedo volume ({}) has values in [{}, {}]; an "
+                 "albedo must be in [0, 1]",
+                 albedoGrid->describe(), lo, hi);
+    if (sigmaT.minValue() != sigmaT.maxValue())
+      throwInput(s.loc,
+                 "<medium type=\"homogeneous\">: an albedo volume with a coloured sigma_t is not "
+                 "supported (haze's varying albedo goes with a grey extinction)");
+    auto m = std::make_shared<HeterogeneousMedium>(std::make_shared<ConstVolume>(sigmaT),
+                                                   albedoGrid, scale);
+    if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
+    m->id = s.id;
+    o.medium = m;
+    scene_.media.push_back(m);
+    return;
+  }
   auto m = std::make_shared<HomogeneousMedium>(sigmaA * scale, sigmaS * scale);
   if (Child* ph = takeOne(s, "phase")) m->setPhase(ph->obj->phase);
   m->id = s.id;

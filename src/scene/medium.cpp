@@ -243,6 +243,9 @@ Color HeterogeneousMedium::transmittance(const Ray& ray, float tMax, Rng& rng) c
 }
 
 Color HeterogeneousMedium::sigmaT(const Vec3& p) const {
+  // The density ends at its bounds (a Mitsuba 3 grid's lookups would go on past them).
+  for (int a = 0; a < 3; ++a)
+    if (p[a] < bounds_.lo[a] || p[a] > bounds_.hi[a]) return Color(0.0f);
   return chromatic_ ? density_->lookupColor(p) * scale_ : Color(scale_ * density_->lookupFloat(p));
 }
 

@@ -178,18 +178,22 @@ std::vector<PluginInfo> makeTable() {
          child("texture", "texture", "the texture scaled")});
 
   // --- medium, volume, phase ---
-  b.add(
-      "medium", "homogeneous",
-      join({used("sigmaS", "spectrum", "", "scattering coefficient, >= 0 (with sigmaA)"),
-            used("sigmaA", "spectrum", "", "absorption coefficient, >= 0 (with sigmaS)"),
-            used("sigmaT", "spectrum", "1 in Mitsuba 3", "extinction coefficient (with albedo)"),
-            used("albedo", "spectrum", "0.75 in Mitsuba 3", "single-scattering albedo, in [0, 1]"),
-            used("scale", "float", "1", "factor on the coefficients, >= 0"),
-            used("g", "float", "0",
-                 "similarity: sigmaS is multiplied by 1 - g, as Mitsuba's medium does"),
-            refused("material", "string", "named medium materials are not supported (issue 14)"),
-            child("phase", "phase", "the phase function (default isotropic)")},
-           mediumSampling()));
+  b.add("medium", "homogeneous",
+        join({used("sigmaS", "spectrum", "", "scattering coefficient, >= 0 (with sigmaA)"),
+              used("sigmaA", "spectrum", "", "absorption coefficient, >= 0 (with sigmaS)"),
+              used("sigmaT", "spectrum or constvolume", "1 in Mitsuba 3",
+                   "extinction coefficient (with albedo)"),
+              used("albedo", "spectrum or volume", "0.75 in Mitsuba 3",
+                   "single-scattering albedo, in [0, 1]; a gridvolume (Mitsuba 3) varies it in "
+                   "space under a grey sigma_t"),
+              m3used("has_spectral_extinction", "boolean", "true",
+                     "false promises a grey sigma_t (haze warns if it is not, and renders it)"),
+              used("scale", "float", "1", "factor on the coefficients, >= 0"),
+              used("g", "float", "0",
+                   "similarity: sigmaS is multiplied by 1 - g, as Mitsuba's medium does"),
+              refused("material", "string", "named medium materials are not supported"),
+              child("phase", "phase", "the phase function (default isotropic)")},
+             mediumSampling()));
   b.add("medium", "heterogeneous",
         join({renamed(child("density", "volume",
                             "extinction coefficient, >= 0, times scale; 3 channels: a "
@@ -208,6 +212,8 @@ std::vector<PluginInfo> makeTable() {
                   "-"),
               ignored("material", "string", "Mitsuba 0.6 reads it and uses the density volume"),
               ignored("g", "float", "Mitsuba 0.6 reads it and uses the density volume"),
+              m3ignored("has_spectral_extinction", "boolean",
+                        "haze tracks a coloured sigma_t by its channels either way"),
               child("phase", "phase", "the phase function (default isotropic)")},
              mediumSampling()));
   b.add("volume", "constvolume", {used("value", "spectrum", "1", "the value everywhere")});
@@ -217,8 +223,10 @@ std::vector<PluginInfo> makeTable() {
          ignored("sendData", "boolean", "haze keeps every volume in memory"),
          ignored("min", "point", "haze takes the grid's box from the file"),
          ignored("max", "point", "haze takes the grid's box from the file"),
-         m3ignored("filter_type", "string", "haze interpolates trilinearly"),
-         m3ignored("wrap_mode", "string", "haze clamps to the grid"),
+         m3used("filter_type", "string", "trilinear",
+                "trilinear or nearest (Mitsuba 3: values at the cells' centres)"),
+         m3used("wrap_mode", "string", "clamp",
+                "clamp, repeat or mirror: what a lookup past the outer cells' centres reads"),
          m3ignored("raw", "boolean", "haze reads the values as they are"),
          m3ignored("accel", "boolean", "haze builds its own majorant grid"),
          used("use_grid_bbox", "boolean", "false",

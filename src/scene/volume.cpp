@@ -39,8 +39,12 @@ std::string ConstVolume::describe() const {
   return fmt::format("constvolume ({}, {}, {})", v_.r, v_.g, v_.b);
 }
 
-GridVolume::GridVolume(GridData data, const Transform& toWorld, std::string source)
+GridVolume::GridVolume(GridData data, const Transform& toWorld, std::string source,
+                       GridLayout layout, GridWrap wrap, bool nearest)
     : d_(std::move(data)),
+      layout_(layout),
+      wrap_(wrap),
+      nearest_(nearest && layout == GridLayout::Cells),
       toWorld_(toWorld),
       worldToLocal_(toWorld.inverse()),
       source_(std::move(source)) {
@@ -66,13 +70,10 @@ bool GridVolume::gridCoords(const Vec3& p, float& x, float& y, float& z) const {
   return true;
 }
 
-namespace {
-// Trilinear weights and the 8 corner indices of grid point (x, y, z).
-struct Corners {
-  size_t idx[8];
-  float w[8];
-};
-Corners corners(const GridData& d, float x, float y, float z) {
+bool GridVolume::corners(const Vec3& p, Corners& c) const {
+  if (layout_ == GridLayout::Cells) return cellCorners(p, c);
+  float x, y, z;
+  if (!gridCoords(p, x, y, z)) return false;
   auto split = [](float v, int n, int& i0, int& i1, float& f) {
     i0 = std::min(int(v), std::max(n - 2, 0));
     i1 = std::min(i0 + 1, n - 1);
@@ -80,32 +81,67 @@ Corners corners(const GridData& d, float x, float y, float z) {
   };
   int x0, x1, y0, y1, z0, z1;
   float fx, fy, fz;
-  split(x, d.nx, x0, x1, fx);
-  split(y, d.ny, y0, y1, fy);
-  split(z, d.nz, z0, z1, fz);
-  Corners c;
+  split(x, d_.nx, x0, x1, fx);
+  split(y, d_.ny, y0, y1, fy);
+  split(z, d_.nz, z0, z1, fz);
   for (int i = 0; i < 8; ++i) {
     int xi = (i & 1) ? x1 : x0, yi = (i & 2) ? y1 : y0, zi = (i & 4) ? z1 : z0;
-    c.idx[i] = (size_t(zi) * size_t(d.ny) + size_t(yi)) * size_t(d.nx) + size_t(xi);
+    c.idx[i] = (size_t(zi) * size_t(d_.ny) + size_t(yi)) * size_t(d_.nx) + size_t(xi);
     c.w[i] = ((i & 1) ? fx : 1 - fx) * ((i & 2) ? fy : 1 - fy) * ((i & 4) ? fz : 1 - fz);
   }
-  return c;
+  return true;
 }
-}  // namespace
+
+bool GridVolume::cellCorners(const Vec3& p, Corners& c) const {
+  const Vec3 q = worldToLocal_.point(p);
+  const int n[3] = {d_.nx, d_.ny, d_.nz};
+  int i0[3], i1[3];
+  float f[3];
+  for (int a = 0; a < 3; ++a) {
+    const float ext = d_.box.hi[a] - d_.box.lo[a];
+    const float u = ext > 0 ? (q[a] - d_.box.lo[a]) / ext * float(n[a]) - 0.5f : 0.0f;
+    if (!std::isfinite(u)) return false;
+    const float fl = std::floor(u);
+    f[a] = u - fl;
+    if (nearest_) f[a] = f[a] < 0.5f ? 0.0f : 1.0f;
+    auto wrap = [&](long i) -> int {
+      const long m = n[a];
+      switch (wrap_) {
+        case GridWrap::Repeat:
+          return int(((i % m) + m) % m);
+        case GridWrap::Mirror: {
+          long k = ((i % (2 * m)) + 2 * m) % (2 * m);
+          return int(k < m ? k : 2 * m - 1 - k);
+        }
+        case GridWrap::Clamp:
+          break;
+      }
+      return int(std::clamp<long>(i, 0, m - 1));
+    };
+    const long base = long(std::clamp(fl, -4e9f, 4e9f));
+    i0[a] = wrap(base);
+    i1[a] = wrap(base + 1);
+  }
+  for (int i = 0; i < 8; ++i) {
+    int xi = (i & 1) ? i1[0] : i0[0], yi = (i & 2) ? i1[1] : i0[1], zi = (i & 4) ? i1[2] : i0[2];
+    c.idx[i] = (size_t(zi) * size_t(d_.ny) + size_t(yi)) * size_t(d_.nx) + size_t(xi);
+    c.w[i] =
+        ((i & 1) ? f[0] : 1 - f[0]) * ((i & 2) ? f[1] : 1 - f[1]) * ((i & 4) ? f[2] : 1 - f[2]);
+  }
+  return true;
+}
 
 float GridVolume::lookupFloat(const Vec3& p) const {
-  float x, y, z;
-  if (!gridCoords(p, x, y, z)) return 0.0f;
-  Corners c = corners(d_, x, y, z);
+  Corners c;
+  if (!corners(p, c)) return 0.0f;
   float v = 0;
   for (int i = 0; i < 8; ++i) v += c.w[i] * d_.values[c.idx[i] * size_t(d_.channels)];
   return v;
 }
 
 Color GridVolume::lookupColor(const Vec3& p) const {
-  float x, y, z;
-  if (!gridCoords(p, x, y, z)) return Color(0.0f);
-  Corners c = corners(d_, x, y, z);
+  Corners c;
+  if (!corners(p, c)) return Color(0.0f);
   Color v(0.0f);
   for (int i = 0; i < 8; ++i) {
     const float* px = &d_.values[c.idx[i] * size_t(d_.channels)];
@@ -121,32 +157,45 @@ std::pair<float, float> GridVolume::valueRange() const {
 }
 
 std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, int rz) const {
-  // Each grid cell's trilinear values are bounded by its 8 corner values; the cell's
-  // world box (its transformed corners) overlaps some majorant cells, each of which
-  // takes that bound. Conservative for any toWorld.
+  // Between neighbouring values (a cell of the grid's lattice) the trilinear values are
+  // bounded by the 8 values at its corners; the cell's world box (its transformed
+  // corners, within the grid's box) overlaps some majorant cells, each of which takes
+  // that bound. Conservative for any toWorld. With values at cell centres, the lattice
+  // starts half a cell outside the box, its outer values wrapped.
   MajorantCells cells(box, rx, ry, rz);
   const int n[3] = {d_.nx, d_.ny, d_.nz};
-  Vec3 step;
-  for (int a = 0; a < 3; ++a)
-    step[a] = n[a] > 1 ? (d_.box.hi[a] - d_.box.lo[a]) / float(n[a] - 1) : 0.0f;
+  const bool centred = layout_ == GridLayout::Cells;
+  auto position = [&](int a, int i) {
+    const float lo = d_.box.lo[a], ext = d_.box.hi[a] - d_.box.lo[a];
+    if (!centred) return n[a] > 1 ? lo + float(i) * ext / float(n[a] - 1) : lo;
+    return std::clamp(lo + (float(i) + 0.5f) * ext / float(n[a]), lo, lo + ext);
+  };
+  auto wrapped = [&](int a, int i) {
+    if (!centred) return std::min(i, n[a] - 1);
+    if (wrap_ == GridWrap::Clamp) return std::clamp(i, 0, n[a] - 1);
+    if (wrap_ == GridWrap::Repeat) return (i + n[a]) % n[a];
+    return i < 0 ? 0 : std::min(i, n[a] - 1);  // mirror: the outer value repeats itself
+  };
   auto value = [&](int x, int y, int z) {
     const float* v =
         &d_.values[((size_t(z) * size_t(d_.ny) + size_t(y)) * size_t(d_.nx) + size_t(x)) *
                    size_t(d_.channels)];
     return *std::max_element(v, v + d_.channels);
   };
-  for (int z = 0; z < std::max(d_.nz - 1, 1); ++z)
-    for (int y = 0; y < std::max(d_.ny - 1, 1); ++y)
-      for (int x = 0; x < std::max(d_.nx - 1, 1); ++x) {
-        int x1 = std::min(x + 1, d_.nx - 1), y1 = std::min(y + 1, d_.ny - 1),
-            z1 = std::min(z + 1, d_.nz - 1);
+  int first[3], last[3];
+  for (int a = 0; a < 3; ++a) {
+    first[a] = centred ? -1 : 0;
+    last[a] = centred ? n[a] - 1 : std::max(n[a] - 2, 0);
+  }
+  for (int z = first[2]; z <= last[2]; ++z)
+    for (int y = first[1]; y <= last[1]; ++y)
+      for (int x = first[0]; x <= last[0]; ++x) {
         float m = 0;
         Bounds3 wb;
         for (int i = 0; i < 8; ++i) {
-          int xi = (i & 1) ? x1 : x, yi = (i & 2) ? y1 : y, zi = (i & 4) ? z1 : z;
-          m = std::max(m, value(xi, yi, zi));
-          Vec3 local = d_.box.lo + Vec3(float(xi) * step.x, float(yi) * step.y, float(zi) * step.z);
-          wb.expand(toWorld_.point(local));
+          const int c[3] = {x + (i & 1), y + ((i >> 1) & 1), z + ((i >> 2) & 1)};
+          m = std::max(m, value(wrapped(0, c[0]), wrapped(1, c[1]), wrapped(2, c[2])));
+          wb.expand(toWorld_.point(Vec3(position(0, c[0]), position(1, c[1]), position(2, c[2]))));
         }
         if (m > 0) cells.raise(wb, m);
       }

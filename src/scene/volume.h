@@ -61,18 +61,30 @@ class ConstVolume final : public Volume {
 };
 
 // Grid data as in Mitsuba's .vol files: values x fastest, then y, then z, `channels`
-// per point (1 or 3), sampled at the vertices of a regular grid over `box` (local
-// space); toWorld maps local space to the world. Trilinear interpolation; zero
-// outside the box.
+// per point (1 or 3), over `box` (local space); toWorld maps local space to the world.
 struct GridData {
   int nx = 0, ny = 0, nz = 0, channels = 1;
   Bounds3 box;
   std::vector<float> values;
 };
 
+// Where a grid's values sit in its box, and what a lookup past the box's faces reads:
+//  - Nodes (Mitsuba 0.6): value i at lo + i (hi - lo) / (n - 1), the box's corners on
+//    the outermost values; zero outside the box.
+//  - Cells (Mitsuba 3): value i at the centre of the i-th of n cells, lo + (i + 0.5)
+//    (hi - lo) / n; outside the centres the lookup follows `wrap` (clamp: the outermost
+//    values; repeat: the grid tiles space; mirror: it tiles mirrored). A medium's density
+//    still ends at the box, as Mitsuba 3's heterogeneous medium ends it.
+// Both interpolate trilinearly between the values.
+enum class GridLayout { Nodes, Cells };
+enum class GridWrap { Clamp, Repeat, Mirror };
+
 class GridVolume final : public Volume {
  public:
-  GridVolume(GridData data, const Transform& toWorld, std::string source);
+  // nearest: the nearest value instead of the trilinear mix (Cells only).
+  GridVolume(GridData data, const Transform& toWorld, std::string source,
+             GridLayout layout = GridLayout::Nodes, GridWrap wrap = GridWrap::Clamp,
+             bool nearest = false);
   float lookupFloat(const Vec3& p) const override;
   Color lookupColor(const Vec3& p) const override;
   float maxFloat() const override { return max_; }
@@ -87,7 +99,17 @@ class GridVolume final : public Volume {
  private:
   // Grid coordinates of p, and whether it lies inside the grid.
   bool gridCoords(const Vec3& p, float& x, float& y, float& z) const;
+  // The 8 values around p and their trilinear weights (false: zero there).
+  struct Corners {
+    size_t idx[8];
+    float w[8];
+  };
+  bool corners(const Vec3& p, Corners& c) const;
+  bool cellCorners(const Vec3& p, Corners& c) const;
   GridData d_;
+  GridLayout layout_;
+  GridWrap wrap_;
+  bool nearest_;
   Transform toWorld_, worldToLocal_;
   Bounds3 worldBounds_;
   float max_ = 0;
