@@ -11,6 +11,8 @@
 #include "integrators/volpath.h"
 #include "io/image_io.h"
 #include "loader_fixture.h"
+#include "scene/rough_bsdfs.h"
+#include "scene/scene.h"
 
 namespace haze {
 namespace {
@@ -95,6 +97,46 @@ TEST(SurfaceDerivatives, MeshAndSphereTangentsFollowTheUVs) {
     EXPECT_LT(length(d.dpdu - du), 1e-3f * length(du));
     EXPECT_LT(length(d.dpdv - dv), 1e-3f * length(dv));
   }
+}
+
+// An anisotropic BSDF's frame follows the surface's u direction, as Mitsuba's shading
+// frame does; an isotropic one keeps the basis around the normal.
+TEST(ShadingFrame, AnisotropicBsdfsFollowTheSurfacesU) {
+  auto brushed = std::make_shared<RoughConductorBSDF>(
+      MicrofacetDistribution(MicrofacetDistribution::Type::GGX, 0.05f, 0.4f), Color(0.2f),
+      Color(3.0f), Color(1.0f), false);
+  auto plain = std::make_shared<DiffuseBSDF>(Color(0.5f));
+  Shape sph;
+  sph.kind = Shape::Kind::Sphere;
+  sph.center = Vec3(1, 2, 3);
+  sph.radius = 1.5f;
+  SurfaceHit h;
+  h.shape = &sph;
+  h.p = sph.center + Vec3(1.5f, 0, 0);
+  h.ng = h.ns = Vec3(1, 0, 0);
+  sph.bsdf = brushed.get();
+  Frame f = shadingFrame(h);
+  // At phi = 0 the u direction is +y.
+  EXPECT_LT(length(f.s - Vec3(0, 1, 0)), 1e-5f);
+  EXPECT_LT(length(f.t - cross(f.n, f.s)), 1e-6f);
+  // A tilted shading normal: the tangent is u made orthogonal to it.
+  h.ns = normalize(Vec3(1, 0.3f, 0.2f));
+  f = shadingFrame(h);
+  EXPECT_NEAR(dot(f.s, h.ns), 0.0f, 1e-6f);
+  EXPECT_GT(dot(f.s, Vec3(0, 1, 0)), 0.9f);
+  sph.bsdf = plain.get();
+  Frame g = shadingFrame(h), basis(h.ns);
+  EXPECT_EQ(g.s, basis.s);
+  EXPECT_EQ(g.t, basis.t);
+  // A mesh without uvs: the tangent of the basis around its geometric normal.
+  Shape tri;
+  tri.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  tri.mesh.indices = {0, 1, 2};
+  tri.bsdf = brushed.get();
+  SurfaceHit t;
+  t.shape = &tri;
+  t.ng = t.ns = Vec3(0, 0, 1);
+  EXPECT_LT(length(shadingFrame(t).s - Frame(t.ng).s), 1e-6f);
 }
 
 TEST_F(BumpMap, RampTiltsTheNormalAsBlinnsFormulaSays) {

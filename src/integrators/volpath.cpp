@@ -131,7 +131,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
       ++depth;
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 wo = -ray.d;
-      Frame frame(hit.ns);
+      const Frame frame = shadingFrame(hit);
       if (!bsdf->isDelta())
         L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, ru, rng);
       Vec3 woL = frame.toLocal(wo);

@@ -160,7 +160,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       }
       ++depth;
       if (!depthAllows(depth, settings.maxDepth)) break;
-      Frame frame(hit.ns);
+      const Frame frame = shadingFrame(hit);
       BSDFSample bs;
       float uLobe = rng.next1D();
       const BSDFContext ctx(TransportMode::Importance, kAllLobes, hit.uv);

@@ -19,6 +19,7 @@ class BlendBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return bsdf_[0]->lobes() | bsdf_[1]->lobes(); }
+  bool anisotropic() const override { return bsdf_[0]->anisotropic() || bsdf_[1]->anisotropic(); }
   std::string describe() const override;
 
  private:

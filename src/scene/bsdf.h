@@ -63,6 +63,9 @@ class BSDF {
   bool hasDiffuse() const { return (lobes() & kDiffuseLobe) != 0; }
   // True if some lobe is glossy or delta: camera paths of the photon mapper go on here.
   bool hasSpecular() const { return (lobes() & (kGlossyLobe | kDeltaLobe)) != 0; }
+  // True if the value changes when both directions turn about the normal: the local
+  // frame's tangent must then follow the surface's u direction (shadingFrame).
+  virtual bool anisotropic() const { return false; }
   // A bump map's shading normal at hit, where perturbsNormal() (Scene::intersect puts it
   // in hit.ns); the wrappers of a bump map pass the question on.
   virtual bool perturbsNormal() const { return false; }
@@ -186,6 +189,7 @@ class TwoSidedBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return inner_->lobes(); }
+  bool anisotropic() const override { return inner_->anisotropic(); }
   bool perturbsNormal() const override { return inner_->perturbsNormal(); }
   Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
   std::string describe() const override { return "twosided(" + inner_->describe() + ")"; }

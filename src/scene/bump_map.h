@@ -27,6 +27,7 @@ class BumpMapBSDF final : public BSDF {
     return inner_->sample(wo, u, uLobe, ctx, out);
   }
   unsigned lobes() const override { return inner_->lobes(); }
+  bool anisotropic() const override { return inner_->anisotropic(); }
   bool perturbsNormal() const override { return true; }
   Vec3 shadingNormal(const SurfaceHit& hit) const override;
   std::string describe() const override;

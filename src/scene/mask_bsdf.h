@@ -18,6 +18,7 @@ class MaskBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return inner_->lobes() | kDeltaLobe; }
+  bool anisotropic() const override { return inner_->anisotropic(); }
   bool perturbsNormal() const override { return inner_->perturbsNormal(); }
   Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
   std::string describe() const override;

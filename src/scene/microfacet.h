@@ -69,6 +69,7 @@ class MicrofacetParam {
   std::string describe() const {
     return textured_ ? d_.describe() + " (textured roughness; its average)" : d_.describe();
   }
+  bool anisotropic() const { return textured_ || !d_.isotropic(); }
 
  private:
   MicrofacetDistribution d_;

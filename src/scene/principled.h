@@ -53,6 +53,9 @@ class PrincipledBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return kDiffuseLobe | kGlossyLobe; }
+  bool anisotropic() const override {
+    return in_.anisotropic.textured() || in_.anisotropic.average().maxValue() > 0;
+  }
   std::string describe() const override;
 
  private:
@@ -69,6 +72,9 @@ class PrincipledThinBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return kDiffuseLobe | kGlossyLobe; }
+  bool anisotropic() const override {
+    return in_.anisotropic.textured() || in_.anisotropic.average().maxValue() > 0;
+  }
   std::string describe() const override;
 
  private:

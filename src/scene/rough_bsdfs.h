@@ -22,6 +22,7 @@ class RoughConductorBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return kGlossyLobe; }
+  bool anisotropic() const override { return dist_.anisotropic(); }
   std::string describe() const override;
 
  private:
@@ -43,6 +44,7 @@ class RoughDielectricBSDF final : public BSDF {
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
   unsigned lobes() const override { return kGlossyLobe; }
+  bool anisotropic() const override { return dist_.anisotropic(); }
   std::string describe() const override;
 
  private:

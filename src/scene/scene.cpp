@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include <cmath>
+
 namespace haze {
 
 void Scene::finalize() {
@@ -15,6 +17,22 @@ void Scene::finalize() {
   }
   for (auto& l : lights) l->preprocess(bounds);
   accel.build(shapes);
+}
+
+Frame shadingFrame(const SurfaceHit& hit) {
+  const BSDF* bsdf = hit.shape->bsdf;
+  if (!bsdf || !bsdf->anisotropic()) return Frame(hit.ns);
+  const Shape& shape = *hit.shape;
+  const bool uvs = shape.kind == Shape::Kind::Sphere || !shape.mesh.uvs.empty();
+  const Vec3 dpdu = uvs ? surfaceDerivatives(hit).dpdu : Frame(hit.ng).s;
+  Vec3 s = dpdu - hit.ns * dot(hit.ns, dpdu);
+  const float len = length(s);
+  if (!(len > 0) || !std::isfinite(len)) return Frame(hit.ns);
+  Frame f;
+  f.n = hit.ns;
+  f.s = s / len;
+  f.t = cross(f.n, f.s);
+  return f;
 }
 
 const Medium* Scene::mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current) {

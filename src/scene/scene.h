@@ -60,4 +60,10 @@ class Scene {
   static const Medium* mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current);
 };
 
+// The local frame of the BSDF at a hit, around the shading normal. For an anisotropic
+// BSDF its tangent is the surface's u direction made orthogonal to the normal, as
+// Mitsuba's (a mesh without uvs: the tangent of the basis around its geometric normal);
+// an isotropic BSDF does not depend on the tangent, and takes the cheaper basis.
+Frame shadingFrame(const SurfaceHit& hit);
+
 }  // namespace haze

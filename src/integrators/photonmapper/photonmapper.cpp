@@ -217,7 +217,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
       continue;
     }
     Vec3 wo = -ray.d;
-    Frame frame(hit.ns);
+    const Frame frame = shadingFrame(hit);
     // Direct light by sampling, through every non-delta lobe.
     if (!bsdf->isDelta()) L += beta * directSurface(scene, hit, frame, wo, medium, rng);
     if (bsdf->hasDiffuse()) {
