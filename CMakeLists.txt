@@ -144,14 +144,17 @@ if(HAZE_PYTHON AND NOT HAZE_SANITIZE AND NOT HAZE_FUZZ)
   set_target_properties(haze_python PROPERTIES OUTPUT_NAME _haze
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/haze)
   target_link_libraries(haze_python PRIVATE hazelib)
-  configure_file(src/python/haze/__init__.py ${CMAKE_BINARY_DIR}/python/haze/__init__.py COPYONLY)
+  foreach(py __init__.py mitsuba.py)
+    configure_file(src/python/haze/${py} ${CMAKE_BINARY_DIR}/python/haze/${py} COPYONLY)
+  endforeach()
   # `cmake --install build`: into the interpreter's site-packages under the prefix
   # (/usr/local/lib/python3.N/dist-packages on Debian).
   set(HAZE_PYTHON_INSTALL_DIR
       ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
       CACHE PATH "where `cmake --install` puts the haze package, under the prefix")
   install(TARGETS haze_python LIBRARY DESTINATION ${HAZE_PYTHON_INSTALL_DIR}/haze)
-  install(FILES src/python/haze/__init__.py DESTINATION ${HAZE_PYTHON_INSTALL_DIR}/haze)
+  install(FILES src/python/haze/__init__.py src/python/haze/mitsuba.py
+          DESTINATION ${HAZE_PYTHON_INSTALL_DIR}/haze)
 endif()
 
 if(HAZE_FUZZ)

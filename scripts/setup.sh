@@ -10,6 +10,7 @@ PKGS=(cmake ninja-build g++ pkg-config
       zlib1g-dev
       openmpi-bin libopenmpi-dev
       pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+      python3-pip python3-venv python3-setuptools python3-wheel  # `pip install .` and its test
       libgtest-dev libbenchmark-dev
       colord-data)  # colord-data: the CIE 1931 colour matching functions (spectra to RGB)
 if [ "${1:-}" = --chromium ]; then PKGS=(chromium); fi

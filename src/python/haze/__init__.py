@@ -9,7 +9,9 @@ Load a Mitsuba scene, render it to a numpy array, compare images:
     haze.write_image("out.exr", image)          # float32 array (height, width, 3)
     print(haze.diff(image, "reference.exr")["relMSE"])
 
-Functions: load, load_string, read_image, write_image, diff.
+Functions: load, load_string, read_image, write_image, diff; and Mitsuba 3's script API
+(set_variant, load_file, render, util.write_bitmap, Bitmap), so that `import haze as mi`
+runs a Mitsuba 3 script.
 Classes: Scene (render, info, integrator_parameters, set_medium); Error, SceneError,
 ImageError (bad input: the command line's one line "FILE:LINE: what is wrong");
 SceneWarning (parameters haze does not read, and the like).
@@ -56,5 +58,9 @@ for _f in (Scene, diff, load, load_string, read_image, write_image):
     _f.__module__ = __name__  # help() and tracebacks say haze.load, not haze._haze.load
 del _f
 
-__all__ = ["Error", "ImageError", "Scene", "SceneError", "SceneWarning", "diff", "load",
-           "load_string", "read_image", "write_image"]
+# Mitsuba 3's script API (`import haze as mi`): haze/mitsuba.py, docs/python.md.
+from .mitsuba import Bitmap, load_file, render, set_variant, util, variant, variants  # noqa: E402
+
+__all__ = ["Bitmap", "Error", "ImageError", "Scene", "SceneError", "SceneWarning", "diff",
+           "load", "load_file", "load_string", "read_image", "render", "set_variant", "util",
+           "variant", "variants", "write_image"]
