@@ -186,5 +186,29 @@ TEST_F(LoaderTest, HomogeneousMediumTakesConstantVolumesAndTheExtinctionHint) {
               {"sigma_t", "heterogeneous medium"});
 }
 
+// Mitsuba 3 gives every shape without a bsdf a 0.5 diffuse one, a medium's boundary too
+// (Mitsuba 0.6 makes that one index-matched): the medium is sealed in, with a warning.
+TEST_F(LoaderTest, Mitsuba3BoundaryWithoutABsdfIsDiffuse) {
+  const char* body = R"(<medium type="homogeneous" id="m">
+    <rgb name="sigma_t" value="1"/><rgb name="albedo" value="0.5"/>
+  </medium>
+  <shape type="cube"><ref name="interior" id="m"/></shape>
+  <shape type="sphere"><bsdf type="null"/><ref name="interior" id="m"/></shape>)";
+  std::string path = write("n.xml", mitsuba3Scene(body));
+  std::string err = warningsOfFile(path);
+  EXPECT_NE(err.find("<shape type=\"cube\"> bounds a medium but has no bsdf"), std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 2) << err;  // + the default camera's
+  auto s = loadScene(path);
+  ASSERT_EQ(s->shapes.size(), 2u);
+  EXPECT_NE(s->shapes[0].bsdf, nullptr);
+  EXPECT_EQ(s->shapes[1].bsdf, nullptr);
+  // The same file as Mitsuba 0.6 writes it: an index-matched boundary, no warning.
+  std::string v06 =
+      "<?xml version=\"1.0\"?>\n<scene version=\"0.6.0\">\n" + std::string(body) + "\n</scene>\n";
+  v06.replace(v06.find("sigma_t"), 7, "sigmaT");
+  EXPECT_EQ(loadScene(write("o.xml", v06))->shapes[0].bsdf, nullptr);
+}
+
 }  // namespace
 }  // namespace haze

@@ -235,15 +235,22 @@ void Builder::finishShape(PluginSpec& s, Object& o, Shape shape) {
                  e->obj->type);
     o.shapeEmitter = e->obj;
   }
-  // Defaults as Mitsuba's Shape::configure: an emitter gets an all-absorbing diffuse
+  // Defaults as Mitsuba 0.6's Shape::configure: an emitter gets an all-absorbing diffuse
   // BSDF (even on a medium boundary), a medium boundary a null one, anything else a
-  // 0.5 diffuse.
+  // 0.5 diffuse. Mitsuba 3 gives a medium boundary the 0.5 diffuse too.
   if (Child* b = takeOne(s, "bsdf")) {
     if (b->obj->nullBsdf && o.shapeEmitter)
       throwInput(b->loc, "a shape with an area emitter cannot have a null bsdf (as in Mitsuba)");
     shape.bsdf = b->obj->nullBsdf ? nullptr : b->obj->bsdf.get();
   } else if (o.shapeEmitter) {
     shape.bsdf = defaultBsdf(0.0f);
+  } else if (shape.isMediumTransition() && s.mitsuba3) {
+    logWarning(fmt::format(
+        "{}: <shape type=\"{}\"> bounds a medium but has no bsdf: Mitsuba 3 makes it a 0.5 "
+        "diffuse surface, which seals the medium in, and so does haze; give it <bsdf "
+        "type=\"null\"/> for an index-matched boundary",
+        s.loc.str(), s.type));
+    shape.bsdf = defaultBsdf(0.5f);
   } else if (shape.isMediumTransition()) {
     shape.bsdf = nullptr;  // an index-matched boundary between media
   } else {

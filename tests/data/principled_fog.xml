@@ -63,6 +63,7 @@
   </shape>
   <shape type="cube">
     <transform name="to_world"><scale value="8"/></transform>
+    <bsdf type="null"/>
     <ref name="interior" id="fog"/>
   </shape>
 </scene>
