@@ -99,6 +99,28 @@ TEST(SurfaceDerivatives, MeshAndSphereTangentsFollowTheUVs) {
   }
 }
 
+// Mitsuba's disk: u = r, v = phi / 2 pi, its tangents the unit radial and angular
+// directions (placed by toWorld), whatever the triangles that Embree intersects.
+TEST_F(LoaderTest, DiskTakesMitsubasPolarUvs) {
+  auto s = loadScene(scene(R"(<shape type="disk">
+    <transform name="toWorld"><scale value="2"/><rotate x="1" angle="90"/><translate y="1"/></transform>
+  </shape>)"));
+  // The disk lies in y = 1, its local x along the world x, its local y along the world z.
+  Ray r{Vec3(0.6f, 3, 0.8f), Vec3(0, -1, 0), kInfinity};
+  SurfaceHit hit;
+  ASSERT_TRUE(s->intersect(r, hit));
+  const float phi = std::atan2(0.8f, 0.6f);
+  EXPECT_NEAR(hit.uv.x, 0.5f, 1e-5f);  // r = |(0.6, 0.8)| / 2
+  EXPECT_NEAR(hit.uv.y, phi / (2 * kPi), 1e-5f);
+  SurfaceDerivatives d = surfaceDerivatives(hit);
+  EXPECT_LT(length(d.dpdu - 2.0f * Vec3(0.6f, 0, 0.8f)), 1e-4f);
+  EXPECT_LT(length(d.dpdv - 2.0f * Vec3(-0.8f, 0, 0.6f)), 1e-4f);
+  // Below the x axis phi goes on past pi: v stays in [0, 1).
+  Ray below{Vec3(0.6f, 3, -0.8f), Vec3(0, -1, 0), kInfinity};
+  ASSERT_TRUE(s->intersect(below, hit));
+  EXPECT_NEAR(hit.uv.y, 1.0f - phi / (2 * kPi), 1e-5f);
+}
+
 // An anisotropic BSDF's frame follows the surface's u direction, as Mitsuba's shading
 // frame does; an isotropic one keeps the basis around the normal.
 TEST(ShadingFrame, AnisotropicBsdfsFollowTheSurfacesU) {

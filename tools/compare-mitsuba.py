@@ -38,6 +38,8 @@ def parse_args():
     a.add_argument("--haze", default=os.path.join(os.path.dirname(__file__), "..", "build", "haze"))
     a.add_argument("--spp", type=int, default=64)
     a.add_argument("--size", default=None, help="WxH, replacing the film's size")
+    a.add_argument("--width", type=int, default=None,
+                   help="a film this many pixels wide, of the scene's aspect ratio")
     a.add_argument("--threads", type=int, default=2)
     a.add_argument("--integrator", default=None,
                    help="an integrator for both renderers instead of the scene's")
@@ -97,6 +99,8 @@ def rewrite(path, opts, seed, made):
         if opts.flavour == "3":
             set_value(film, "string", "component_format", "float32")
             set_value(film, "string", "file_format", "openexr")
+        else:
+            set_value(film, "boolean", "banner", "false")  # 0.6 stamps its name otherwise
     copy = os.path.join(os.path.dirname(path), ".mitsuba-compare-%d-%s" % (seed, os.path.basename(path)))
     tree.write(copy)
     made.append(copy)
@@ -149,6 +153,11 @@ def rel_mse(image, reference):
 
 def compare(scene, opts):
     name = os.path.relpath(scene)
+    if opts.width:
+        defines = dict(d.split("=", 1) for d in opts.defines)
+        loaded = haze.load(scene, defines=defines)
+        height = max(1, round(opts.width * loaded.height / loaded.width))
+        opts = argparse.Namespace(**{**vars(opts), "size": "%dx%d" % (opts.width, height)})
     stem = os.path.join(opts.out, name.replace("/", "_").replace(".xml", ""))
     h = [render_haze(scene, opts, s, "%s-haze-%d.exr" % (stem, s)) for s in (1, 2)]
     m = [render_mitsuba(os.path.abspath(scene), opts, s, "%s-mitsuba-%d.exr" % (stem, s))

@@ -116,7 +116,13 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
   } else {
     hit.ns = hit.ng;
   }
-  if (!s.mesh.uvs.empty()) {
+  if (s.disk) {
+    // Mitsuba's disk: u = r, v = phi / 2 pi in [0, 1).
+    Vec3 q = s.disk->worldToLocal.point(hit.p);
+    float phi = std::atan2(q.y, q.x);
+    if (phi < 0) phi += 2.0f * kPi;
+    hit.uv = {std::min(std::sqrt(q.x * q.x + q.y * q.y), 1.0f), phi * (0.5f * kInvPi)};
+  } else if (!s.mesh.uvs.empty()) {
     Vec2 ta = s.mesh.uvs[idx[0]], tb = s.mesh.uvs[idx[1]], tc = s.mesh.uvs[idx[2]];
     hit.uv = {ta.x * w + tb.x * u + tc.x * v, ta.y * w + tb.y * u + tc.y * v};
   } else {
@@ -136,6 +142,14 @@ SurfaceDerivatives surfaceDerivatives(const SurfaceHit& hit) {
     Vec3 dpdu = Vec3(-d.y, d.x, 0.0f) * (2.0f * kPi);
     Vec3 dpdv = Vec3(d.z * d.x / rxy, d.z * d.y / rxy, -rxy) * kPi;
     return {dpdu, dpdv};
+  }
+  if (s.disk) {
+    // Mitsuba's disk tangents: the radial and the angular unit directions (not scaled by
+    // 2 pi r), in the world (at the centre, the local x and y axes).
+    Vec3 q = s.disk->worldToLocal.point(hit.p);
+    float r = std::sqrt(q.x * q.x + q.y * q.y);
+    float c = r > 0 ? q.x / r : 1.0f, sn = r > 0 ? q.y / r : 0.0f;
+    return {s.disk->toWorld.vector(Vec3(c, sn, 0)), s.disk->toWorld.vector(Vec3(-sn, c, 0))};
   }
   const uint32_t* idx = &s.mesh.indices[3 * hit.prim];
   const Vec3 &a = s.mesh.positions[idx[0]], &b = s.mesh.positions[idx[1]],

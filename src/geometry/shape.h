@@ -2,10 +2,12 @@
 // with what sits on it (BSDF, area light) and the media on either side.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/transform.h"
 #include "core/vec.h"
 #include "geometry/mesh.h"
 
@@ -24,6 +26,12 @@ struct Shape {
   Vec3 center;           // Kind::Sphere
   float radius = 1;
   bool flipNormals = false;  // spheres: normals point inward
+  // A disk's placement (the unit disk's toWorld): its triangles are intersected, but its
+  // uv and tangents are Mitsuba's polar ones, u = r, v = phi / 2 pi (surfaceDerivatives).
+  struct DiskMap {
+    Transform toWorld, worldToLocal;
+  };
+  std::optional<DiskMap> disk;
 
   const BSDF* bsdf = nullptr;        // nullptr: a null (index-matched) boundary
   const Light* areaLight = nullptr;  // set if the shape emits

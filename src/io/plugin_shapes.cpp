@@ -141,6 +141,9 @@ void Builder::buildInstance(PluginSpec& s, Object& o) {
       sh.radius *= scale;
     } else {
       sh.mesh.applyTransform(toWorld);
+      if (sh.disk)
+        sh.disk =
+            Shape::DiskMap{toWorld * sh.disk->toWorld, (toWorld * sh.disk->toWorld).inverse()};
       std::string bad = sh.mesh.validate();
       if (!bad.empty()) throwInput(s.loc, "<shape type=\"instance\">: after toWorld, {}", bad);
     }
@@ -182,7 +185,11 @@ void Builder::buildMeshFile(PluginSpec& s, Object& o) {
 
 void Builder::buildRectangle(PluginSpec& s, Object& o) { finishMesh(s, o, makeRectangle()); }
 void Builder::buildCube(PluginSpec& s, Object& o) { finishMesh(s, o, makeCube()); }
-void Builder::buildDisk(PluginSpec& s, Object& o) { finishMesh(s, o, makeDisk()); }
+void Builder::buildDisk(PluginSpec& s, Object& o) {
+  Transform toWorld = s.params.props.getTransform("toWorld", Transform());
+  finishMesh(s, o, makeDisk());
+  o.shape->disk = Shape::DiskMap{toWorld, toWorld.inverse()};
+}
 
 void Builder::buildCylinder(PluginSpec& s, Object& o) {
   const Properties& p = s.params.props;
