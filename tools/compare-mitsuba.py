@@ -62,19 +62,21 @@ def set_value(parent, tag, name, value):
     ET.SubElement(parent, tag, {"name": name, "value": str(value)})
 
 
-def rewrite(path, opts, seed, made):
-    """Writes a copy of the scene file at path for Mitsuba; returns the copy's path."""
+def rewrite(path, opts, seed, made, top=True):
+    """Writes a copy of the scene file at path (and of the files it includes) for Mitsuba;
+    returns the copy's path."""
     tree = ET.parse(path)
     root = tree.getroot()
     for inc in root.iter("include"):
         target = os.path.join(os.path.dirname(path), inc.get("filename"))
         if os.path.exists(target):
-            copy = rewrite(target, opts, seed, made)
+            copy = rewrite(target, opts, seed, made, top=False)
             inc.set("filename", os.path.relpath(copy, os.path.dirname(path)))
     if opts.integrator:
         for integ in root.findall("integrator"):
             root.remove(integ)
-        root.insert(0, ET.Element("integrator", {"type": opts.integrator}))
+        if top:
+            root.insert(0, ET.Element("integrator", {"type": opts.integrator}))
     elif root.tag == "scene" and not list(root.iter("integrator")) and not list(root.iter("include")):
         # Mitsuba 3 needs one; haze's default is volpath.
         root.insert(0, ET.Element("integrator", {"type": "volpath"}))
