@@ -212,6 +212,46 @@ TEST_F(BumpMap, BumpedFloorReflectsByTheTiltedCosine) {
   EXPECT_GE(checked, 32);
 }
 
+// Mitsuba 3's normal map on a floor: a constant texture tilts the normal 30 degrees
+// towards +x (the rectangle's u). Lit from 60 degrees on that side, L = 0.5 / pi cos(30)
+// times Estevez et al.'s term, 2 / (1 + sqrt(1 + tan^2(30) / 8 tan^2(60))); without the
+// term, 0.5 / pi cos(30).
+TEST_F(BumpMap, NormalMapTiltsTheFloorWithMitsuba3sShadowing) {
+  const float tilt = 30 * float(M_PI) / 180;
+  Image img;
+  img.width = img.height = 1;
+  img.pixels = {Color(0.5f + 0.5f * std::sin(tilt), 0.5f, 0.5f + 0.5f * std::cos(tilt))};
+  writeImage((dir_ / "normals.exr").string(), img);
+  auto render3 = [&](const char* shadowing) {
+    std::string text = fmt::format(R"(<?xml version="1.0"?>
+<scene version="3.0.0">
+<integrator type="volpath"/>
+<sensor type="orthographic">
+  <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+  <film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/>
+    <rfilter type="box"/></film></sensor>
+<emitter type="directional"><vector name="direction" value="-0.8660254, 0, -0.5"/></emitter>
+<shape type="rectangle">
+  <bsdf type="normalmap">
+    <texture type="bitmap" name="normalmap"><string name="filename" value="normals.exr"/>
+      <boolean name="raw" value="true"/></texture>
+    <bsdf type="diffuse"/>
+    <boolean name="use_shadowing_function" value="{}"/>
+  </bsdf>
+</shape>
+</scene>)",
+                                   shadowing);
+    auto s = loadScene(write("n.xml", text));
+    Properties vp("integrator", "volpath", {});
+    VolPathIntegrator volpath(vp);
+    return render(*s, volpath, 4, 1).at(1, 2).g;
+  };
+  const double cosTilt = std::cos(double(tilt)), tan2Tilt = std::pow(std::tan(double(tilt)), 2);
+  const double g = 2 / (1 + std::sqrt(1 + tan2Tilt / 8 * 3));
+  EXPECT_NEAR(render3("true"), 0.5 / M_PI * cosTilt * g, 1e-4);
+  EXPECT_NEAR(render3("false"), 0.5 / M_PI * cosTilt, 1e-4);
+}
+
 TEST_F(BumpMap, LoaderChecksItsChildren) {
   writeRamp();
   std::string p = floor(R"(<bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>)");

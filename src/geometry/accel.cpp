@@ -99,7 +99,7 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
     if (phi < 0) phi += 2.0f * kPi;
     hit.uv = {phi * (0.5f * kInvPi), std::acos(std::clamp(n.z, -1.0f, 1.0f)) * kInvPi};
     if (s.flipNormals) n = -n;
-    hit.ng = hit.ns = n;
+    hit.ng = hit.ns = hit.nsBase = n;
     return true;
   }
   const uint32_t* idx = &s.mesh.indices[3 * rh.hit.primID];
@@ -128,6 +128,7 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
   } else {
     hit.uv = {u, v};
   }
+  hit.nsBase = hit.ns;
   return true;
 }
 

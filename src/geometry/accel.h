@@ -13,8 +13,9 @@ namespace haze {
 struct SurfaceHit {
   float t = kInfinity;
   Vec3 p;
-  Vec3 ng;  // geometric normal, on the shape's outside (after flipNormals)
-  Vec3 ns;  // shading normal; ng is flipped into its hemisphere
+  Vec3 ng;      // geometric normal, on the shape's outside (after flipNormals)
+  Vec3 ns;      // shading normal; ng is flipped into its hemisphere
+  Vec3 nsBase;  // the shading normal before a bump or normal map tilted ns
   Vec2 uv;
   const Shape* shape = nullptr;
   uint32_t prim = 0;

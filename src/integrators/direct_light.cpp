@@ -21,11 +21,12 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
   const Medium* shadowMedium = medium;
   if (hit) {
     Vec3 woL = frame->toLocal(wo), wiL = frame->toLocal(ls.wi);
-    f = hit->shape->bsdf->eval(woL, wiL, {TransportMode::Radiance, kAllLobes, hit->uv});
+    const BSDFContext ctx = surfaceContext(*hit, *frame, TransportMode::Radiance);
+    f = hit->shape->bsdf->eval(woL, wiL, ctx);
     // Reject light that would leak through the geometric surface.
     bool reflect = dot(ls.wi, hit->ng) * dot(wo, hit->ng) > 0;
     if ((reflect && wiL.z * woL.z < 0) || (!reflect && wiL.z * woL.z > 0)) return out;
-    scatterPdf = hit->shape->bsdf->pdf(woL, wiL, {TransportMode::Radiance, kAllLobes, hit->uv});
+    scatterPdf = hit->shape->bsdf->pdf(woL, wiL, ctx);
     Ray r = spawnRay(*hit, ls.wi);
     origin = r.o;
     shadowMedium = Scene::mediumAfter(*hit, ls.wi, medium);

@@ -137,7 +137,8 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
       Vec3 woL = frame.toLocal(wo);
       BSDFSample bs;
       float uLobe = rng.next1D();
-      if (!bsdf->sample(woL, rng.next2D(), uLobe, {TransportMode::Radiance, kAllLobes, hit.uv}, bs))
+      if (!bsdf->sample(woL, rng.next2D(), uLobe,
+                        surfaceContext(hit, frame, TransportMode::Radiance), bs))
         break;
       Vec3 wi = frame.toWorld(bs.wi);
       bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;

@@ -333,6 +333,16 @@ std::shared_ptr<BSDF> blend(PluginSpec& s) {
                                      textureParam(s, "weight", Color(0.5f), 0.0f, 1.0f));
 }
 
+// Mitsuba 3's rules for a tilted normal (both on by default); Mitsuba 0.6 has neither.
+PerturbedNormalBSDF::Rules tiltRules(PluginSpec& s) {
+  const Properties& p = s.params.props;
+  PerturbedNormalBSDF::Rules r;
+  if (!s.mitsuba3) return r;
+  r.flipInvalidNormals = p.getBool("flip_invalid_normals", true);
+  r.shadowing = p.getBool("use_shadowing_function", true);
+  return r;
+}
+
 // bumpmap: one nested BSDF and one displacement texture (of any name), as in Mitsuba.
 std::shared_ptr<BSDF> bumpMap(PluginSpec& s) {
   std::shared_ptr<const BSDF> inner = wrappedBsdf(s, "bump");
@@ -342,7 +352,23 @@ std::shared_ptr<BSDF> bumpMap(PluginSpec& s) {
                "<bsdf type=\"bumpmap\"> takes exactly one displacement texture (found {})",
                tex.size());
   float scale = s.params.props.getFloatInRange("scale", 1.0f, -1e6f, 1e6f);
-  return std::make_shared<BumpMapBSDF>(inner, tex[0]->obj->texture, scale);
+  return std::make_shared<BumpMapBSDF>(inner, tex[0]->obj->texture, scale, tiltRules(s));
+}
+
+// normalmap (Mitsuba 3): one nested BSDF and the texture named normalmap.
+std::shared_ptr<BSDF> normalMap(PluginSpec& s) {
+  std::shared_ptr<const BSDF> inner = wrappedBsdf(s, "tilt");
+  std::shared_ptr<const Texture> normals;
+  for (Child* c : takeChildren(s, "texture")) {
+    if (c->name != "normalmap" || normals)
+      throwInput(c->loc,
+                 "<bsdf type=\"normalmap\"> takes one texture, named \"normalmap\" (this one is "
+                 "named \"{}\")",
+                 c->name);
+    normals = c->obj->texture;
+  }
+  if (!normals) throwInput(s.loc, "<bsdf type=\"normalmap\"> needs a texture named \"normalmap\"");
+  return std::make_shared<NormalMapBSDF>(inner, normals, tiltRules(s));
 }
 
 // null: an index-matched boundary, no BSDF at all.
@@ -366,6 +392,7 @@ const std::vector<BsdfRegistration>& bsdfRegistry() {
       {"twosided", twoSided},
       {"mask", mask},
       {"bumpmap", bumpMap},
+      {"normalmap", normalMap},
       {"blendbsdf", blend},
       {"null", nullBsdf},
   };

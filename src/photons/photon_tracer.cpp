@@ -163,7 +163,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       const Frame frame = shadingFrame(hit);
       BSDFSample bs;
       float uLobe = rng.next1D();
-      const BSDFContext ctx(TransportMode::Importance, kAllLobes, hit.uv);
+      const BSDFContext ctx = surfaceContext(hit, frame, TransportMode::Importance);
       if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, ctx, bs)) break;
       Vec3 wi = frame.toWorld(bs.wi);
       bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;

@@ -10,7 +10,7 @@
 
 namespace haze {
 
-Vec3 BSDF::shadingNormal(const SurfaceHit& hit) const { return hit.ns; }
+Vec3 BSDF::shadingNormal(const SurfaceHit& hit, const Vec3&) const { return hit.ns; }
 namespace {
 std::string colorStr(const Color& c) { return fmt::format("({}, {}, {})", c.r, c.g, c.b); }
 }  // namespace

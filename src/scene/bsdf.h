@@ -25,14 +25,18 @@ enum Lobe : unsigned {
 };
 
 // What a BSDF query is about: the transport mode, the lobes to evaluate or sample (the
-// others count as absent), and the surface point's texture coordinates. Converts from a
-// TransportMode, so that a plain query reads eval(wo, wi, TransportMode::Radiance).
+// others count as absent), the surface point's texture coordinates, and the shading
+// normal before a bump or normal map tilted it, in the local frame (+z where none did).
+// Converts from a TransportMode, so that a plain query reads eval(wo, wi,
+// TransportMode::Radiance); integrators make theirs with surfaceContext (scene.h).
 struct BSDFContext {
-  BSDFContext(TransportMode m = TransportMode::Radiance, unsigned l = kAllLobes, Vec2 t = {})
-      : mode(m), lobes(l), uv(t) {}
+  BSDFContext(TransportMode m = TransportMode::Radiance, unsigned l = kAllLobes, Vec2 t = {},
+              Vec3 b = Vec3(0, 0, 1))
+      : mode(m), lobes(l), uv(t), base(b) {}
   TransportMode mode;
   unsigned lobes;
   Vec2 uv;
+  Vec3 base;
   bool wants(unsigned lobe) const { return (lobes & lobe) != 0; }
 };
 
@@ -66,10 +70,10 @@ class BSDF {
   // True if the value changes when both directions turn about the normal: the local
   // frame's tangent must then follow the surface's u direction (shadingFrame).
   virtual bool anisotropic() const { return false; }
-  // A bump map's shading normal at hit, where perturbsNormal() (Scene::intersect puts it
-  // in hit.ns); the wrappers of a bump map pass the question on.
+  // A bump or normal map's shading normal at hit, seen from direction wo (world), where
+  // perturbsNormal() (Scene::intersect puts it in hit.ns); the wrappers pass the question on.
   virtual bool perturbsNormal() const { return false; }
-  virtual Vec3 shadingNormal(const SurfaceHit& hit) const;
+  virtual Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const;
   virtual std::string describe() const = 0;
   std::string id;
 };
@@ -191,7 +195,9 @@ class TwoSidedBSDF final : public BSDF {
   unsigned lobes() const override { return inner_->lobes(); }
   bool anisotropic() const override { return inner_->anisotropic(); }
   bool perturbsNormal() const override { return inner_->perturbsNormal(); }
-  Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
+  Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const override {
+    return inner_->shadingNormal(hit, wo);
+  }
   std::string describe() const override { return "twosided(" + inner_->describe() + ")"; }
 
  private:

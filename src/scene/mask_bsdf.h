@@ -20,7 +20,9 @@ class MaskBSDF final : public BSDF {
   unsigned lobes() const override { return inner_->lobes() | kDeltaLobe; }
   bool anisotropic() const override { return inner_->anisotropic(); }
   bool perturbsNormal() const override { return inner_->perturbsNormal(); }
-  Vec3 shadingNormal(const SurfaceHit& hit) const override { return inner_->shadingNormal(hit); }
+  Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const override {
+    return inner_->shadingNormal(hit, wo);
+  }
   std::string describe() const override;
 
  private:

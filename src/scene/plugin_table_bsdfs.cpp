@@ -144,8 +144,22 @@ void addBsdfs(TableBuilder& b) {
         {child("bsdf", "bsdf", "the BSDF seen through the bumped normal"),
          child("(any)", "texture",
                "the displacement: its luminance's gradient tilts the shading normal"),
-         m3used("scale", "float", "1", "Mitsuba 3: factor on the displacement")},
+         m3used("scale", "float", "1", "Mitsuba 3: factor on the displacement"),
+         m3used("flip_invalid_normals", "boolean", "true",
+                "Mitsuba 3: mirror a tilted normal the viewer sees from behind"),
+         m3used("use_shadowing_function", "boolean", "true",
+                "Mitsuba 3: Estevez et al.'s shadowing of the tilt (the bump terminator)")},
         S::Supported, "Blinn's normal from the texture's central differences in uv");
+  b.add("bsdf", "normalmap",
+        {child("bsdf", "bsdf", "the BSDF seen through the map's normal"),
+         child("normalmap", "texture",
+               "the normals: 2 rgb - 1 in the shading frame (tangent along dp/du); give the "
+               "bitmap raw=\"true\""),
+         m3used("flip_invalid_normals", "boolean", "true",
+                "mirror a normal the viewer sees from behind"),
+         m3used("use_shadowing_function", "boolean", "true",
+                "Estevez et al.'s shadowing of the tilt (the bump terminator)")},
+        S::Supported, "Mitsuba 3's normal map");
   b.add("bsdf", "blendbsdf",
         join(bsdfCommon(),
              {used("weight", "float or texture", "",
@@ -153,8 +167,8 @@ void addBsdfs(TableBuilder& b) {
               child("bsdf", "bsdf", "the two BSDFs blended, in order")}));
   b.add("bsdf", "null", bsdfCommon(), S::Supported, "an index-matched boundary (of a medium)");
   b.unsupported("bsdf",
-                {"coating", "roughcoating", "normalmap", "phong", "ward", "mixturebsdf",
-                 "difftrans", "hk", "irawan", "pplastic", "measured"},
+                {"coating", "roughcoating", "phong", "ward", "mixturebsdf", "difftrans", "hk",
+                 "irawan", "pplastic", "measured"},
                 "not in haze");
 }
 

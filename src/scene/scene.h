@@ -43,8 +43,9 @@ class Scene {
   // The closest hit, with the shading normal its BSDF gives (a bump map's).
   bool intersect(const Ray& ray, SurfaceHit& hit) const {
     if (!accel.intersect(ray, hit)) return false;
+    hit.nsBase = hit.ns;
     const BSDF* b = hit.shape->bsdf;
-    if (b && b->perturbsNormal()) hit.ns = b->shadingNormal(hit);
+    if (b && b->perturbsNormal()) hit.ns = b->shadingNormal(hit, -ray.d);
     return true;
   }
 
@@ -65,5 +66,12 @@ class Scene {
 // Mitsuba's (a mesh without uvs: the tangent of the basis around its geometric normal);
 // an isotropic BSDF does not depend on the tangent, and takes the cheaper basis.
 Frame shadingFrame(const SurfaceHit& hit);
+
+// The BSDF query at a hit in its shading frame: its uv, and the normal before a bump or
+// normal map in that frame.
+inline BSDFContext surfaceContext(const SurfaceHit& hit, const Frame& frame, TransportMode mode,
+                                  unsigned lobes = kAllLobes) {
+  return {mode, lobes, hit.uv, frame.toLocal(hit.nsBase)};
+}
 
 }  // namespace haze

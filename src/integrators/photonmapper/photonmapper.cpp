@@ -223,7 +223,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     if (bsdf->hasDiffuse()) {
       // The diffuse lobe ends the path: caustics and the rest of the indirect light from
       // the photon maps, read directly through it (no final gather).
-      const BSDFContext diffuse(TransportMode::Radiance, kDiffuseLobe, hit.uv);
+      const BSDFContext diffuse = surfaceContext(hit, frame, TransportMode::Radiance, kDiffuseLobe);
       thread_local KnnResult scratch;
       Color Ls =
           surfaceRadianceEstimate(photons_.maps[kCausticMap], *bsdf, diffuse, hit, frame, wo,
@@ -234,7 +234,8 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     }
     // Glossy and delta lobes continue the path, sampled alone.
     if (!bsdf->hasSpecular() || (settings_.maxDepth >= 0 && depth + 2 > settings_.maxDepth)) break;
-    const BSDFContext ctx(TransportMode::Radiance, kGlossyLobe | kDeltaLobe, hit.uv);
+    const BSDFContext ctx =
+        surfaceContext(hit, frame, TransportMode::Radiance, kGlossyLobe | kDeltaLobe);
     const Vec3 woL = frame.toLocal(wo);
     if (depth == 0 && settings_.glossySamples > 1 && (bsdf->lobes() & kGlossyLobe)) {
       // The first glossy surface a camera ray meets is integrated with glossySamples
