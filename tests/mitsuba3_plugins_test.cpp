@@ -16,6 +16,16 @@ std::string mitsuba3Scene(const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<scene version=\"3.0.0\">\n" + body + "\n</scene>\n";
 }
 
+class Mitsuba3LoaderTest : public LoaderTest {
+ protected:
+  // Loading a Mitsuba 3 scene of `body` fails at the line of `marker`, naming the needles.
+  void expectAt(const std::string& body, const std::string& marker,
+                const std::vector<std::string>& needles) {
+    std::string text = mitsuba3Scene(body);
+    expectError(write("bad.xml", text), lineIn(text, marker), needles);
+  }
+};
+
 TEST_F(LoaderTest, PrincipledLoadsWithMitsuba3Defaults) {
   auto s = loadScene(write("p.xml", mitsuba3Scene(R"(
   <bsdf type="principled" id="a"/>
@@ -51,12 +61,7 @@ TEST_F(LoaderTest, PrincipledLoadsWithMitsuba3Defaults) {
       << t->bsdfs[0]->describe();
 }
 
-TEST_F(LoaderTest, PrincipledRefusesWhatMitsubaRefuses) {
-  auto expectAt = [&](const std::string& body, const std::string& marker,
-                      const std::vector<std::string>& needles) {
-    std::string text = mitsuba3Scene(body);
-    expectError(write("bad.xml", text), lineIn(text, marker), needles);
-  };
+TEST_F(Mitsuba3LoaderTest, PrincipledRefusesWhatMitsubaRefuses) {
   expectAt(
       "<bsdf type=\"principled\">\n<float name=\"eta\" value=\"1.4\"/>\n"
       "<float name=\"specular\" value=\"0.3\"/>\n</bsdf>",
@@ -90,7 +95,7 @@ TEST_F(LoaderTest, Mitsuba3FilesAreAnsweredInTheirSpelling) {
   expectError(write("bad.xml", bad), lineIn(bad, "int_ior"), {"parameter 'int_ior'", "positive"});
 }
 
-TEST_F(LoaderTest, BlendBsdfTakesTwoBsdfsAndAWeight) {
+TEST_F(Mitsuba3LoaderTest, BlendBsdfTakesTwoBsdfsAndAWeight) {
   auto s = loadScene(write("b.xml", mitsuba3Scene(R"(
   <bsdf type="blendbsdf" id="b">
     <float name="weight" value="0.25"/>
@@ -99,11 +104,6 @@ TEST_F(LoaderTest, BlendBsdfTakesTwoBsdfsAndAWeight) {
   </bsdf>
   <shape type="sphere"><ref id="b"/></shape>)")));
   EXPECT_NE(s->bsdfs.back()->describe().find("blendbsdf weight="), std::string::npos);
-  auto expectAt = [&](const std::string& body, const std::string& marker,
-                      const std::vector<std::string>& needles) {
-    std::string text = mitsuba3Scene(body);
-    expectError(write("bad.xml", text), lineIn(text, marker), needles);
-  };
   expectAt("<bsdf type=\"blendbsdf\">\n<bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/>\n</bsdf>",
            "type=\"blendbsdf\"", {"needs a 'weight'"});
   expectAt(

@@ -217,13 +217,7 @@ bool PrincipledBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFConte
     }
     out.lobe = kGlossyLobe;
   }
-  out.wi = f.front ? i : flipZ(i);
-  out.pdf = pdf(wo, out.wi, ctx);
-  if (!(out.pdf > 0)) return false;
-  out.weight = eval(wo, out.wi, ctx) / out.pdf;
-  out.delta = false;
-  out.transmitted = out.wi.z * wo.z < 0;
-  return true;
+  return completeSample(*this, wo, f.front ? i : flipZ(i), ctx, out);
 }
 
 std::string PrincipledBSDF::describe() const {

@@ -97,4 +97,17 @@ inline float clearcoatG1(const Vec3& v, const Vec3& m) {
   return 2.0f / (1.0f + std::sqrt(1.0f + 0.0625f * tan2));
 }
 
+// Completes a sample that one of the lobes drew as wi: its density is pdf()'s over every
+// strategy (so that the mixture is exact) and its weight eval() / pdf().
+inline bool completeSample(const BSDF& bsdf, const Vec3& wo, const Vec3& wi, const BSDFContext& ctx,
+                           BSDFSample& out) {
+  out.wi = wi;
+  out.pdf = bsdf.pdf(wo, wi, ctx);
+  if (!(out.pdf > 0)) return false;
+  out.weight = bsdf.eval(wo, wi, ctx) / out.pdf;
+  out.delta = false;
+  out.transmitted = wi.z * wo.z < 0;
+  return true;
+}
+
 }  // namespace haze::principled

@@ -145,13 +145,7 @@ bool PrincipledThinBSDF::sample(const Vec3& woIn, Vec2 u, float uLobe, const BSD
     if (uLobe >= w.specR + w.specT + w.diffR) i.z = -i.z;
     out.lobe = kDiffuseLobe;
   }
-  out.wi = i * sign;
-  out.pdf = pdf(woIn, out.wi, ctx);
-  if (!(out.pdf > 0)) return false;
-  out.weight = eval(woIn, out.wi, ctx) / out.pdf;
-  out.delta = false;
-  out.transmitted = out.wi.z * woIn.z < 0;
-  return true;
+  return completeSample(*this, woIn, i * sign, ctx, out);
 }
 
 std::string PrincipledThinBSDF::describe() const {
