@@ -4,7 +4,9 @@
 // versions of the same scenes load without them.
 #include <gtest/gtest.h>
 
+#include "integrators/volpath.h"
 #include "loader_fixture.h"
+#include "render_util.h"
 
 namespace haze {
 namespace {
@@ -52,6 +54,25 @@ TEST_F(LoaderTest, BoundaryFaceInAFloorsPlaneWarnsWithBothLines) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   // Ten centimetres lower, the boundary and the floor no longer meet.
   EXPECT_EQ(warningsOf(fogBoxScene("0.9", "0.5", "<ref id=\"fog\"/>", "<ref id=\"fog\"/>")), "");
+}
+
+// The same fog box with its bottom face in the floor's plane and 1 cm below it renders
+// the same image: a ray crossing the boundary where the floor is meets the floor (what
+// lies under the floor is never seen). Before, the coplanar box's image was darker.
+TEST_F(LoaderTest, RaysCrossingABoundaryInAFloorsPlaneMeetTheFloor) {
+  Properties vp("integrator", "volpath", {});
+  VolPathIntegrator volpath(vp);
+  auto mean = [&](const char* boxY) {
+    testing::internal::CaptureStderr();
+    auto s = loadScene(scene(fogBoxScene(boxY, "0.5", "<ref id=\"fog\"/>", "<ref id=\"fog\"/>")));
+    testing::internal::GetCapturedStderr();
+    return test::renderStats(*s, volpath, 512, 3).average();
+  };
+  test::PixelStats on = mean("1"), below = mean("0.99");
+  for (int c = 0; c < 3; ++c) {
+    double se = std::hypot(on.stdErr[c], below.stdErr[c]);
+    EXPECT_NEAR(on.mean[c], below.mean[c], 4 * se) << "channel " << c;
+  }
 }
 
 TEST_F(LoaderTest, DeclaredMediaThatTheShapesContradictWarn) {

@@ -6,6 +6,24 @@
 
 namespace haze {
 
+namespace {
+
+// The query's own part of Embree's context: whether null boundaries are to be passed.
+struct QueryContext {
+  RTCIntersectContext embree;
+  bool passNull = false;
+};
+
+// On the null boundaries that touch a surface: rejects their hits in a query that
+// passes them.
+void nullBoundaryFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* q = reinterpret_cast<const QueryContext*>(args->context);
+  if (!q->passNull) return;
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
+}  // namespace
+
 Accel::~Accel() {
   if (scene_) rtcReleaseScene(scene_);
   if (device_) rtcReleaseDevice(device_);
@@ -44,6 +62,8 @@ void Accel::build(const std::vector<Shape>& shapes) {
                                   3 * sizeof(unsigned), s.mesh.triangleCount()));
       for (size_t k = 0; k < s.mesh.indices.size(); ++k) idx[k] = s.mesh.indices[k];
     }
+    // Only the boundaries that touch a surface are ever passed (Scene::intersect).
+    if (s.touchesSurface) rtcSetGeometryIntersectFilterFunction(g, nullBoundaryFilter);
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(scene_, g, unsigned(i));
     rtcReleaseGeometry(g);
@@ -57,7 +77,7 @@ uint64_t Accel::raysTraced() const {
   return n;
 }
 
-bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
+bool Accel::intersect(const Ray& ray, SurfaceHit& hit, bool passNull) const {
   // Each thread its own slot, in the order threads first trace. (A hash of the thread's
   // id is its pthread_t, an address that is the same modulo 64 in every thread made by
   // pthread_create: all of them shared one slot.)
@@ -65,8 +85,9 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
   thread_local const size_t slot = threadsSeen.fetch_add(1, std::memory_order_relaxed) % kRaySlots;
   rays_[slot].n.fetch_add(1, std::memory_order_relaxed);
   if (shapes_->empty()) return false;
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+  QueryContext ctx;
+  rtcInitIntersectContext(&ctx.embree);
+  ctx.passNull = passNull;
   RTCRayHit rh;
   rh.ray.org_x = ray.o.x;
   rh.ray.org_y = ray.o.y;
@@ -82,7 +103,7 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit) const {
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &ctx, &rh);
+  rtcIntersect1(scene_, &ctx.embree, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
   const Shape& s = (*shapes_)[rh.hit.geomID];

@@ -38,8 +38,9 @@ class Accel {
   Accel& operator=(const Accel&) = delete;
 
   void build(const std::vector<Shape>& shapes);
-  // Closest hit along ray within (tMin, ray.tMax); false if none.
-  bool intersect(const Ray& ray, SurfaceHit& hit) const;
+  // Closest hit along ray within (tMin, ray.tMax); false if none. passNull: the null
+  // boundaries that touch a surface (Shape::touchesSurface) are not hit.
+  bool intersect(const Ray& ray, SurfaceHit& hit, bool passNull = false) const;
   uint64_t raysTraced() const;
 
  private:

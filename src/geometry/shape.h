@@ -38,6 +38,9 @@ struct Shape {
   const Medium* interior = nullptr;  // on the side opposite the normal
   const Medium* exterior = nullptr;  // on the side of the normal
   bool isMediumTransition() const { return interior != nullptr || exterior != nullptr; }
+  // A null boundary of a medium with a face in the plane of a surface (Scene::finalize):
+  // its crossings look for that surface (Scene::intersect).
+  bool touchesSurface = false;
 
   // Uniform area sampling: per-triangle CDF built by finalize().
   void finalize();

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/log.h"
+#include "geometry/coplanar.h"
 
 namespace haze {
 
@@ -23,87 +24,20 @@ std::string mediumName(const Medium* m) {
 
 // --- boundary faces in the plane of a surface ---
 
-// A plane n.x = d (n's first non-zero component positive) and the box of the faces in it.
-struct Plane {
-  Vec3 n;
-  float d = 0;
-  Bounds3 box;
-};
-
-std::optional<Plane> trianglePlane(const TriangleMesh& m, size_t t) {
-  const Vec3 &a = m.positions[m.indices[3 * t]], &b = m.positions[m.indices[3 * t + 1]],
-             &c = m.positions[m.indices[3 * t + 2]];
-  Vec3 n = cross(b - a, c - a);
-  float len = length(n);
-  if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
-  n = n / len;
-  float first = n.x != 0 ? n.x : (n.y != 0 ? n.y : n.z);
-  if (first < 0) n = -1.0f * n;
-  Plane p{n, dot(n, a), {}};
-  p.box.expand(a);
-  p.box.expand(b);
-  p.box.expand(c);
-  return p;
-}
-
-// Within distance eps of each other, and the boxes overlap by that much.
-bool samePlane(const Plane& a, const Plane& b, float eps) {
-  return std::abs(dot(a.n, b.n)) > 1.0f - 1e-5f && std::abs(a.d - b.d) <= eps;
-}
-bool boxesMeet(const Bounds3& a, const Bounds3& b, float eps) {
-  for (int k = 0; k < 3; ++k)
-    if (a.lo[k] > b.hi[k] + eps || b.lo[k] > a.hi[k] + eps) return false;
-  return true;
-}
-
-// The distinct planes of a null boundary's faces (none if it has more than `cap`: a
-// curved mesh, not a box). eps is the distance a ray is spawned off a surface.
-std::vector<Plane> boundaryPlanes(const Shape& s, float eps, size_t cap = 64) {
-  std::vector<Plane> planes;
-  if (s.kind != Shape::Kind::Triangles) return planes;
-  for (size_t t = 0; t < s.mesh.triangleCount(); ++t) {
-    std::optional<Plane> p = trianglePlane(s.mesh, t);
-    if (!p) continue;
-    bool merged = false;
-    for (Plane& q : planes)
-      if (samePlane(q, *p, eps)) {
-        q.box.expand(p->box);
-        merged = true;
-        break;
-      }
-    if (merged) continue;
-    if (planes.size() == cap) return {};
-    planes.push_back(*p);
-  }
-  return planes;
-}
-
-bool sharesAPlane(const Shape& surface, const std::vector<Plane>& planes, float eps) {
-  if (surface.kind != Shape::Kind::Triangles) return false;
-  for (size_t t = 0; t < surface.mesh.triangleCount(); ++t) {
-    std::optional<Plane> p = trianglePlane(surface.mesh, t);
-    if (!p) continue;
-    for (const Plane& q : planes)
-      if (samePlane(q, *p, eps) && boxesMeet(q.box, p->box, eps)) return true;
-  }
-  return false;
-}
-
 void checkCoplanarBoundaries(const Scene& scene) {
   // A ray leaving a surface starts rayEpsilon off it: a surface closer than that to a
-  // boundary it crosses is behind the new ray's origin.
-  const float eps = std::max(rayEpsilon(scene.bounds.lo), rayEpsilon(scene.bounds.hi));
+  // boundary it crosses would be behind the new ray's origin.
+  const float eps = coplanarEpsilon(scene.bounds);
   for (const Shape& b : scene.shapes) {
-    if (b.bsdf || !b.isMediumTransition()) continue;
-    std::vector<Plane> planes = boundaryPlanes(b, eps);
-    if (planes.empty()) continue;
+    if (!b.touchesSurface) continue;
+    std::vector<FacePlane> planes = facePlanes(b, eps);
     for (const Shape& s : scene.shapes) {
-      if (&s == &b || !s.bsdf || !sharesAPlane(s, planes, eps)) continue;
+      if (&s == &b || !s.bsdf || !meetsPlanes(s, planes, eps)) continue;
       logWarning(fmt::format(
-          "{}: {}, the boundary of {}, has a face in the plane of the surface {} at {}: a ray "
-          "that crosses the boundary there starts past the surface and slips through it "
-          "(the image darkens differently in each integrator); move the boundary off the "
-          "surface by more than {:.2g}",
+          "{}: {}, the boundary of {}, has a face in the plane of the surface {} at {}: haze "
+          "lets a ray that crosses the boundary there meet the surface, but a renderer that "
+          "starts it past the boundary (Mitsuba) lets it slip through; move the boundary "
+          "off the surface by more than {:.2g}",
           b.loc.str(), shapeName(b), mediumName(b.interior ? b.interior : b.exterior), shapeName(s),
           s.loc.str(), eps));
     }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/coplanar.h"
+
 namespace haze {
 
 void Scene::finalize() {
@@ -16,6 +18,14 @@ void Scene::finalize() {
     }
   }
   for (auto& l : lights) l->preprocess(bounds);
+  const float eps = coplanarEpsilon(bounds);
+  for (auto& b : shapes) {
+    b.touchesSurface = false;
+    if (b.bsdf || !b.isMediumTransition()) continue;
+    std::vector<FacePlane> planes = facePlanes(b, eps);
+    for (const auto& s : shapes)
+      if (&s != &b && s.bsdf && meetsPlanes(s, planes, eps)) b.touchesSurface = true;
+  }
   accel.build(shapes);
 }
 
@@ -33,6 +43,16 @@ Frame shadingFrame(const SurfaceHit& hit) {
   f.s = s / len;
   f.t = cross(f.n, f.s);
   return f;
+}
+
+void Scene::surfaceAtNullBoundary(const Ray& ray, SurfaceHit& hit) const {
+  // Twice the distance a spawned ray starts off the surface, on both sides of the hit.
+  const float e = 2.0f * rayEpsilon(hit.p);
+  SurfaceHit s;
+  if (!accel.intersect(Ray{hit.p - ray.d * e, ray.d, 2.0f * e}, s, true)) return;
+  s.t = hit.t + (s.t - e);
+  if (!(s.t > 0) || s.t > ray.tMax) return;  // not behind the ray's origin, nor past its end
+  hit = s;
 }
 
 const Medium* Scene::mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current) {

@@ -43,6 +43,7 @@ class Scene {
   // The closest hit, with the shading normal its BSDF gives (a bump map's).
   bool intersect(const Ray& ray, SurfaceHit& hit) const {
     if (!accel.intersect(ray, hit)) return false;
+    if (hit.shape->touchesSurface) surfaceAtNullBoundary(ray, hit);
     hit.nsBase = hit.ns;
     const BSDF* b = hit.shape->bsdf;
     if (b && b->perturbsNormal()) hit.ns = b->shadingNormal(hit, -ray.d);
@@ -59,6 +60,13 @@ class Scene {
 
   // The medium a ray enters when it leaves hit toward direction d.
   static const Medium* mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current);
+
+ private:
+  // A surface that a null boundary's crossing point lies on (a fog box resting on a
+  // floor) is the one the ray meets: the ray spawned past the boundary would start
+  // beyond that surface and slip through it. Replaces hit by the surface's, if any, found
+  // by a short query around the crossing that passes the null boundaries.
+  void surfaceAtNullBoundary(const Ray& ray, SurfaceHit& hit) const;
 };
 
 // The local frame of the BSDF at a hit, around the shading normal. For an anisotropic
