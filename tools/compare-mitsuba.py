@@ -67,6 +67,10 @@ def rewrite(path, opts, seed, made, top=True):
     returns the copy's path."""
     tree = ET.parse(path)
     root = tree.getroot()
+    if opts.flavour == "0.6" and root.get("version") in ("0.4.0", "0.5.0"):
+        # Mitsuba 0.6's command refuses older files (mtsgui upgrades them); 0.4 and 0.5
+        # read as 0.6 without change (haze reads them so too).
+        root.set("version", "0.6.0")
     for inc in root.iter("include"):
         target = os.path.join(os.path.dirname(path), inc.get("filename"))
         if os.path.exists(target):
@@ -190,7 +194,9 @@ def main():
         try:
             rows.append(compare(scene, opts))
         except Exception as e:  # one scene's failure is a row, not the end of the table
-            rows.append({"scene": os.path.relpath(scene), "error": str(e).splitlines()[0][:120]})
+            lines = str(e).splitlines()
+            said = [l for l in lines if "rror" in l or "xception" in l] or lines[:1]
+            rows.append({"scene": os.path.relpath(scene), "error": said[0].strip()[:160]})
         r = rows[-1]
         print(r if "error" in r else "%s done" % r["scene"], file=sys.stderr)
     version = "Mitsuba " + opts.flavour
