@@ -10,6 +10,7 @@
 
 #include "chi2.h"
 #include "core/rng.h"
+#include "core/sampling.h"
 #include "scene/bsdf.h"
 
 namespace haze::bsdftest {
@@ -67,6 +68,20 @@ inline int sampleMismatches(const BSDF& bsdf, const Vec3& wo, const BSDFSample& 
   for (int c = 0; c < 3; ++c)
     if (chi2::relDiff(s.weight[c], f[c] / pdf) > 1e-4) ++bad;
   return bad;
+}
+
+// The adjoint relation of a refracting BSDF, on either side: importance f*(a, b) equals
+// radiance f(b, a), over `n` direction pairs drawn with `seed`.
+inline void expectAdjoint(const BSDF& bsdf, uint64_t seed, int n = 400) {
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
+    if (i % 2) b.z = -b.z;
+    if (i % 4 > 1) a.z = -a.z, b.z = -b.z;
+    float fImp = bsdf.eval(a, b, TransportMode::Importance).g / std::abs(b.z);
+    float fRad = bsdf.eval(b, a, TransportMode::Radiance).g / std::abs(a.z);
+    EXPECT_NEAR(fImp, fRad, 2e-4 * (1 + fImp)) << "a=" << a.z << " b=" << b.z;
+  }
 }
 
 // --- a sampling routine against pdf() and eval() ---

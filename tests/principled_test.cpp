@@ -118,13 +118,9 @@ TEST(PrincipledBSDF, ReciprocalAndAdjoint) {
     Color fab = layered.eval(a, b, TransportMode::Radiance) / b.z;
     Color fba = layered.eval(b, a, TransportMode::Radiance) / a.z;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(fab[c], fba[c], 2e-4 * (1 + fab[c]));
-    // With refraction, on either side: importance f*(a, b) is radiance f(b, a).
-    if (k % 2) b.z = -b.z;
-    if (k % 4 > 1) a.z = -a.z, b.z = -b.z;
-    float fImp = glass.eval(a, b, TransportMode::Importance).g / std::abs(b.z);
-    float fRad = glass.eval(b, a, TransportMode::Radiance).g / std::abs(a.z);
-    EXPECT_NEAR(fImp, fRad, 2e-4 * (1 + fImp)) << "a=" << a.z << " b=" << b.z;
   }
+  // With refraction, on either side: importance f*(a, b) is radiance f(b, a).
+  expectAdjoint(glass, 1704);
 }
 
 TEST(PrincipledBSDF, LobesSplitTheValue) {

@@ -86,15 +86,7 @@ TEST(RoughDielectricBSDF, SamplingEnergyAdjoint) {
           }
         }
       // The adjoint: importance f*(wo, wi) is radiance f(wi, wo), on either side.
-      Rng rng(913);
-      for (int i = 0; i < 400; ++i) {
-        Vec3 a = sampleCosineHemisphere(rng.next2D()), b = sampleCosineHemisphere(rng.next2D());
-        if (i % 2) b.z = -b.z;
-        if (i % 4 > 1) a.z = -a.z, b.z = -b.z;
-        float fImp = glass.eval(a, b, TransportMode::Importance).g / std::abs(b.z);
-        float fRad = glass.eval(b, a, TransportMode::Radiance).g / std::abs(a.z);
-        EXPECT_NEAR(fImp, fRad, 2e-4 * (1 + fImp)) << "a=" << a.z << " b=" << b.z;
-      }
+      expectAdjoint(glass, 913);
     }
 }
 

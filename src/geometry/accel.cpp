@@ -153,6 +153,20 @@ bool Accel::intersect(const Ray& ray, SurfaceHit& hit, bool passNull) const {
   return true;
 }
 
+Frame tangentFrame(const SurfaceHit& hit, const Vec3& n) {
+  const Shape& shape = *hit.shape;
+  const bool uvs = shape.kind == Shape::Kind::Sphere || shape.disk || !shape.mesh.uvs.empty();
+  const Vec3 dpdu = uvs ? surfaceDerivatives(hit).dpdu : Frame(hit.ng).s;
+  Vec3 s = dpdu - n * dot(n, dpdu);
+  const float len = length(s);
+  if (!(len > 0) || !std::isfinite(len)) return Frame(n);
+  Frame f;
+  f.n = n;
+  f.s = s / len;
+  f.t = cross(n, f.s);
+  return f;
+}
+
 SurfaceDerivatives surfaceDerivatives(const SurfaceHit& hit) {
   const Shape& s = *hit.shape;
   const Frame fallback(hit.ng);

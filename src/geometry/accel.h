@@ -30,6 +30,11 @@ struct SurfaceDerivatives {
 };
 SurfaceDerivatives surfaceDerivatives(const SurfaceHit& hit);
 
+// Mitsuba's shading frame around the unit normal n at a hit: its tangent is dp/du made
+// orthogonal to n (a mesh without uvs: the tangent of the basis around ng), the bitangent
+// n x tangent; the basis around n where that tangent vanishes.
+Frame tangentFrame(const SurfaceHit& hit, const Vec3& n);
+
 class Accel {
  public:
   Accel() = default;

@@ -10,6 +10,13 @@ namespace haze {
 
 namespace {
 
+// A plane n.x = d (n's first non-zero component positive) and the box of faces in it.
+struct FacePlane {
+  Vec3 n;
+  float d = 0;
+  Bounds3 box;
+};
+
 std::optional<FacePlane> trianglePlane(const TriangleMesh& m, size_t t) {
   const Vec3 &a = m.positions[m.indices[3 * t]], &b = m.positions[m.indices[3 * t + 1]],
              &c = m.positions[m.indices[3 * t + 2]];
@@ -36,9 +43,9 @@ bool boxesMeet(const Bounds3& a, const Bounds3& b, float eps) {
   return true;
 }
 
-}  // namespace
-
-std::vector<FacePlane> facePlanes(const Shape& s, float eps, size_t cap) {
+// The distinct planes of a triangle shape's faces, within eps of each other merged; none
+// for a sphere or a shape of more than `cap` planes.
+std::vector<FacePlane> facePlanes(const Shape& s, float eps, size_t cap = 64) {
   std::vector<FacePlane> planes;
   if (s.kind != Shape::Kind::Triangles) return planes;
   for (size_t t = 0; t < s.mesh.triangleCount(); ++t) {
@@ -56,6 +63,7 @@ std::vector<FacePlane> facePlanes(const Shape& s, float eps, size_t cap) {
   return planes;
 }
 
+// Whether a face of `surface` lies within eps of one of `planes` and overlaps its faces.
 bool meetsPlanes(const Shape& surface, const std::vector<FacePlane>& planes, float eps) {
   if (surface.kind != Shape::Kind::Triangles || planes.empty()) return false;
   for (size_t t = 0; t < surface.mesh.triangleCount(); ++t) {
@@ -67,6 +75,18 @@ bool meetsPlanes(const Shape& surface, const std::vector<FacePlane>& planes, flo
   return false;
 }
 
+}  // namespace
+
 float coplanarEpsilon(const Bounds3& b) { return std::max(rayEpsilon(b.lo), rayEpsilon(b.hi)); }
+
+std::vector<const Shape*> surfacesTouching(const Shape& boundary, const std::vector<Shape>& shapes,
+                                           float eps) {
+  std::vector<const Shape*> out;
+  if (boundary.bsdf || !boundary.isMediumTransition()) return out;
+  const std::vector<FacePlane> planes = facePlanes(boundary, eps);
+  for (const Shape& s : shapes)
+    if (&s != &boundary && s.bsdf && meetsPlanes(s, planes, eps)) out.push_back(&s);
+  return out;
+}
 
 }  // namespace haze

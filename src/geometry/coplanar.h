@@ -8,22 +8,15 @@
 
 namespace haze {
 
-// A plane n.x = d (n's first non-zero component positive) and the box of faces in it.
-struct FacePlane {
-  Vec3 n;
-  float d = 0;
-  Bounds3 box;
-};
-
-// The distinct planes of a triangle shape's faces, within eps of each other merged; none
-// for a sphere or a shape of more than `cap` planes (a curved mesh, not a box).
-std::vector<FacePlane> facePlanes(const Shape& s, float eps, size_t cap = 64);
-
-// Whether a face of `surface` lies within eps of one of `planes` and overlaps its faces.
-bool meetsPlanes(const Shape& surface, const std::vector<FacePlane>& planes, float eps);
-
-// The distance within which the check treats faces as one plane: how far a ray is
-// spawned off a surface anywhere in the scene's bounds.
+// The distance within which faces count as one plane: how far a ray is spawned off a
+// surface anywhere in the scene's bounds.
 float coplanarEpsilon(const Bounds3& sceneBounds);
+
+// The surfaces (shapes with a BSDF) among `shapes` that a medium's null boundary touches:
+// a face of theirs lies within eps of the plane of one of its faces and overlaps those
+// faces. None for a shape that is not a null boundary, or for a boundary of more than 64
+// distinct planes (a curved mesh, not a box).
+std::vector<const Shape*> surfacesTouching(const Shape& boundary, const std::vector<Shape>& shapes,
+                                           float eps);
 
 }  // namespace haze

@@ -80,12 +80,10 @@ TriangleMesh makeDisk(int segments) {
   TriangleMesh m;
   m.positions.push_back({0, 0, 0});
   m.normals.push_back({0, 0, 1});
-  m.uvs.push_back({0.5f, 0.5f});
   for (int i = 0; i < segments; ++i) {
     float phi = 2.0f * kPi * float(i) / float(segments);
     m.positions.push_back({std::cos(phi), std::sin(phi), 0});
     m.normals.push_back({0, 0, 1});
-    m.uvs.push_back({0.5f + 0.5f * std::cos(phi), 0.5f + 0.5f * std::sin(phi)});
   }
   for (int i = 0; i < segments; ++i) {
     uint32_t a = 1 + uint32_t(i), b = 1 + uint32_t((i + 1) % segments);

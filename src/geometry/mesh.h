@@ -24,9 +24,11 @@ struct TriangleMesh {
 };
 
 // Mitsuba's unit shapes, before toWorld.
-TriangleMesh makeRectangle();               // [-1,1]^2 at z = 0, normal +z
-TriangleMesh makeCube();                    // [-1,1]^3, normals outward
-TriangleMesh makeDisk(int segments = 128);  // unit disk at z = 0, normal +z
+TriangleMesh makeRectangle();  // [-1,1]^2 at z = 0, normal +z
+TriangleMesh makeCube();       // [-1,1]^3, normals outward
+// Unit disk at z = 0, normal +z, without uvs: a disk shape takes Mitsuba's polar ones
+// (Shape::disk).
+TriangleMesh makeDisk(int segments = 128);
 // Open unit tube (radius 1 around the z axis, z in [0, 1], no end caps), normals
 // outward; u = phi / (2 pi), v = z. The seam's vertices are duplicated so that u runs
 // from 0 to 1; segments >= 3 around, rings >= 1 along the axis.

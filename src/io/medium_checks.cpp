@@ -2,10 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <optional>
-#include <set>
 
 #include "core/log.h"
 #include "geometry/coplanar.h"
@@ -29,17 +26,15 @@ void checkCoplanarBoundaries(const Scene& scene) {
   // boundary it crosses would be behind the new ray's origin.
   const float eps = coplanarEpsilon(scene.bounds);
   for (const Shape& b : scene.shapes) {
-    if (!b.touchesSurface) continue;
-    std::vector<FacePlane> planes = facePlanes(b, eps);
-    for (const Shape& s : scene.shapes) {
-      if (&s == &b || !s.bsdf || !meetsPlanes(s, planes, eps)) continue;
+    if (!b.touchesSurface) continue;  // Scene::finalize found no surface for it
+    for (const Shape* s : surfacesTouching(b, scene.shapes, eps)) {
       logWarning(fmt::format(
           "{}: {}, the boundary of {}, has a face in the plane of the surface {} at {}: haze "
           "lets a ray that crosses the boundary there meet the surface, but a renderer that "
           "starts it past the boundary (Mitsuba) lets it slip through; move the boundary "
           "off the surface by more than {:.2g}",
-          b.loc.str(), shapeName(b), mediumName(b.interior ? b.interior : b.exterior), shapeName(s),
-          s.loc.str(), eps));
+          b.loc.str(), shapeName(b), mediumName(b.interior ? b.interior : b.exterior),
+          shapeName(*s), s->loc.str(), eps));
     }
   }
 }

@@ -141,9 +141,10 @@ void Builder::buildInstance(PluginSpec& s, Object& o) {
       sh.radius *= scale;
     } else {
       sh.mesh.applyTransform(toWorld);
-      if (sh.disk)
-        sh.disk =
-            Shape::DiskMap{toWorld * sh.disk->toWorld, (toWorld * sh.disk->toWorld).inverse()};
+      if (sh.disk) {
+        const Transform placed = toWorld * sh.disk->toWorld;
+        sh.disk = Shape::DiskMap{placed, placed.inverse()};
+      }
       std::string bad = sh.mesh.validate();
       if (!bad.empty()) throwInput(s.loc, "<shape type=\"instance\">: after toWorld, {}", bad);
     }

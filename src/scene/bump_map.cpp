@@ -85,15 +85,7 @@ Vec3 NormalMapBSDF::tilted(const SurfaceHit& hit, const Vec3& n) const {
   Vec3 local(2.0f * c.r - 1.0f, 2.0f * c.g - 1.0f, 2.0f * c.b - 1.0f);
   float len = length(local);
   if (!(len > 0) || !std::isfinite(len)) return n;
-  local = local / len;
-  // The shading frame's tangent: dp/du made orthogonal to n, as Mitsuba's.
-  Vec3 dpdu = surfaceDerivatives(hit).dpdu;
-  Vec3 s = dpdu - n * dot(n, dpdu);
-  float sl = length(s);
-  const Frame basis(n);
-  s = sl > 0 && std::isfinite(sl) ? s / sl : basis.s;
-  const Vec3 t = cross(n, s);
-  return normalize(s * local.x + t * local.y + n * local.z);
+  return normalize(tangentFrame(hit, n).toWorld(local / len));
 }
 
 std::string NormalMapBSDF::describe() const {

@@ -19,30 +19,13 @@ void Scene::finalize() {
   }
   for (auto& l : lights) l->preprocess(bounds);
   const float eps = coplanarEpsilon(bounds);
-  for (auto& b : shapes) {
-    b.touchesSurface = false;
-    if (b.bsdf || !b.isMediumTransition()) continue;
-    std::vector<FacePlane> planes = facePlanes(b, eps);
-    for (const auto& s : shapes)
-      if (&s != &b && s.bsdf && meetsPlanes(s, planes, eps)) b.touchesSurface = true;
-  }
+  for (auto& b : shapes) b.touchesSurface = !surfacesTouching(b, shapes, eps).empty();
   accel.build(shapes);
 }
 
 Frame shadingFrame(const SurfaceHit& hit) {
   const BSDF* bsdf = hit.shape->bsdf;
-  if (!bsdf || !bsdf->anisotropic()) return Frame(hit.ns);
-  const Shape& shape = *hit.shape;
-  const bool uvs = shape.kind == Shape::Kind::Sphere || !shape.mesh.uvs.empty();
-  const Vec3 dpdu = uvs ? surfaceDerivatives(hit).dpdu : Frame(hit.ng).s;
-  Vec3 s = dpdu - hit.ns * dot(hit.ns, dpdu);
-  const float len = length(s);
-  if (!(len > 0) || !std::isfinite(len)) return Frame(hit.ns);
-  Frame f;
-  f.n = hit.ns;
-  f.s = s / len;
-  f.t = cross(f.n, f.s);
-  return f;
+  return bsdf && bsdf->anisotropic() ? tangentFrame(hit, hit.ns) : Frame(hit.ns);
 }
 
 void Scene::surfaceAtNullBoundary(const Ray& ray, SurfaceHit& hit) const {

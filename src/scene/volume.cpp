@@ -92,6 +92,21 @@ bool GridVolume::corners(const Vec3& p, Corners& c) const {
   return true;
 }
 
+int GridVolume::wrapped(long i, int n) const {
+  const long m = n;
+  switch (wrap_) {
+    case GridWrap::Repeat:
+      return int(((i % m) + m) % m);
+    case GridWrap::Mirror: {
+      long k = ((i % (2 * m)) + 2 * m) % (2 * m);
+      return int(k < m ? k : 2 * m - 1 - k);
+    }
+    case GridWrap::Clamp:
+      break;
+  }
+  return int(std::clamp<long>(i, 0, m - 1));
+}
+
 bool GridVolume::cellCorners(const Vec3& p, Corners& c) const {
   const Vec3 q = worldToLocal_.point(p);
   const int n[3] = {d_.nx, d_.ny, d_.nz};
@@ -104,23 +119,9 @@ bool GridVolume::cellCorners(const Vec3& p, Corners& c) const {
     const float fl = std::floor(u);
     f[a] = u - fl;
     if (nearest_) f[a] = f[a] < 0.5f ? 0.0f : 1.0f;
-    auto wrap = [&](long i) -> int {
-      const long m = n[a];
-      switch (wrap_) {
-        case GridWrap::Repeat:
-          return int(((i % m) + m) % m);
-        case GridWrap::Mirror: {
-          long k = ((i % (2 * m)) + 2 * m) % (2 * m);
-          return int(k < m ? k : 2 * m - 1 - k);
-        }
-        case GridWrap::Clamp:
-          break;
-      }
-      return int(std::clamp<long>(i, 0, m - 1));
-    };
     const long base = long(std::clamp(fl, -4e9f, 4e9f));
-    i0[a] = wrap(base);
-    i1[a] = wrap(base + 1);
+    i0[a] = wrapped(base, n[a]);
+    i1[a] = wrapped(base + 1, n[a]);
   }
   for (int i = 0; i < 8; ++i) {
     int xi = (i & 1) ? i1[0] : i0[0], yi = (i & 2) ? i1[1] : i0[1], zi = (i & 4) ? i1[2] : i0[2];
@@ -170,12 +171,7 @@ std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, in
     if (!centred) return n[a] > 1 ? lo + float(i) * ext / float(n[a] - 1) : lo;
     return std::clamp(lo + (float(i) + 0.5f) * ext / float(n[a]), lo, lo + ext);
   };
-  auto wrapped = [&](int a, int i) {
-    if (!centred) return std::min(i, n[a] - 1);
-    if (wrap_ == GridWrap::Clamp) return std::clamp(i, 0, n[a] - 1);
-    if (wrap_ == GridWrap::Repeat) return (i + n[a]) % n[a];
-    return i < 0 ? 0 : std::min(i, n[a] - 1);  // mirror: the outer value repeats itself
-  };
+  auto index = [&](int a, int i) { return centred ? wrapped(i, n[a]) : std::min(i, n[a] - 1); };
   auto value = [&](int x, int y, int z) {
     const float* v =
         &d_.values[((size_t(z) * size_t(d_.ny) + size_t(y)) * size_t(d_.nx) + size_t(x)) *
@@ -194,7 +190,7 @@ std::vector<float> GridVolume::cellMaxima(const Bounds3& box, int rx, int ry, in
         Bounds3 wb;
         for (int i = 0; i < 8; ++i) {
           const int c[3] = {x + (i & 1), y + ((i >> 1) & 1), z + ((i >> 2) & 1)};
-          m = std::max(m, value(wrapped(0, c[0]), wrapped(1, c[1]), wrapped(2, c[2])));
+          m = std::max(m, value(index(0, c[0]), index(1, c[1]), index(2, c[2])));
           wb.expand(toWorld_.point(Vec3(position(0, c[0]), position(1, c[1]), position(2, c[2]))));
         }
         if (m > 0) cells.raise(wb, m);

@@ -106,6 +106,8 @@ class GridVolume final : public Volume {
   };
   bool corners(const Vec3& p, Corners& c) const;
   bool cellCorners(const Vec3& p, Corners& c) const;
+  // Cells: the value index i (any integer) reads by the wrap mode, of n along its axis.
+  int wrapped(long i, int n) const;
   GridData d_;
   GridLayout layout_;
   GridWrap wrap_;
