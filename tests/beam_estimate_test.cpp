@@ -153,6 +153,21 @@ TEST(BeamEstimate, AdaptiveRadiiAreEachPhotonsKthDistance) {
   }
 }
 
+TEST(BeamEstimate, RadiiAreBoundedByTheirPhotonsMeanFreePaths) {
+  // Photons in a dense medium (sigma_t 100), a thin one (0.01) and at a surface (none):
+  // the bound takes mfps / sigma_t where that is smaller, and leaves the others.
+  std::vector<Photon> ph;
+  ph.emplace_back(Vec3(0.0f), Vec3(0, 0, 1), Color(1.0f), 0, 100.0f);
+  ph.emplace_back(Vec3(1.0f), Vec3(0, 0, 1), Color(1.0f), 0, 0.01f);
+  ph.emplace_back(Vec3(2.0f), Vec3(0, 0, 1), Color(1.0f), 0);
+  PhotonMap map(ph);
+  std::vector<float> radii(3, 0.5f);
+  boundByMeanFreePaths(map, 0.25f, radii);
+  EXPECT_NEAR(radii[0], 0.25f / 100.0f, 0.25f / 100.0f / 128);
+  EXPECT_EQ(radii[1], 0.5f);
+  EXPECT_EQ(radii[2], 0.5f);
+}
+
 TEST(BeamEstimate, GroupedRadiiAreTheRunsMiddlePhotonsKthDistance) {
   // radiusGroup g: runs of g consecutive photons (kd-tree order) share one search at the
   // run's middle photon. Each radius is that photon's k-th distance exactly, and, the

@@ -6,7 +6,7 @@ namespace haze {
 
 DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo,
                                const Medium* medium, const SurfaceHit* hit, const Frame* frame,
-                               Rng& rng) {
+                               Rng& rng, const Crossings& crossings) {
   DirectSample out;
   if (scene.lights.empty()) return out;
   size_t n = scene.lights.size();
@@ -56,8 +56,8 @@ DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo
     tail = dist * 1e-4f + rayEpsilon(pL);
     dist -= tail;
   }
-  Color tr =
-      scene.transmittance(origin, toLight, dist, shadowMedium, rng, &out.passPdf, skip, tail);
+  Color tr = scene.transmittance(origin, toLight, dist, shadowMedium, rng, &out.passPdf, skip, tail,
+                                 crossings);
   if (tr.isBlack()) return out;
   out.value = f * tr * ls.Li / (ls.pdf * selectPdf);
   out.lightPdf = ls.pdf * selectPdf;

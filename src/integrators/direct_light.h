@@ -18,9 +18,10 @@ struct DirectSample {
 // vertices (the phase function of `medium` scatters); at surfaces the BSDF of hit's
 // shape evaluates, light that would leak through the geometric surface is rejected, and
 // the shadow ray leaves on the light's side. wo points away from p, toward the viewer.
+// The shadow ray crosses what `crossings` lets it (Scene::transmittance).
 DirectSample sampleDirectLight(const Scene& scene, const Vec3& p, const Vec3& wo,
                                const Medium* medium, const SurfaceHit* hit, const Frame* frame,
-                               Rng& rng);
+                               Rng& rng, const Crossings& crossings = {});
 
 // Russian roulette on a path throughput by survivalProbability (core/sampling.h).
 inline bool survivesRoulette(Color& beta, int depth, Rng& rng) {

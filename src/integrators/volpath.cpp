@@ -33,8 +33,12 @@ std::vector<std::pair<std::string, std::string>> VolPathIntegrator::parameters()
 
 Color VolPathIntegrator::sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo,
                                       const Medium* medium, const SurfaceHit* hit,
-                                      const Frame* frame, const Color& ratios, Rng& rng) const {
-  DirectSample ds = sampleDirectLight(scene, p, wo, medium, hit, frame, rng);
+                                      const Frame* frame, const Color& ratios, int depth,
+                                      Rng& rng) const {
+  // Mitsuba 0.6's shadow rays cross at most the vertices the path has left.
+  const Crossings crossings{true,
+                            scene.crossingsCount && maxDepth_ >= 0 ? maxDepth_ - depth - 1 : -1};
+  DirectSample ds = sampleDirectLight(scene, p, wo, medium, hit, frame, rng, crossings);
   if (ds.value.isBlack()) return ds.value;
   // Channel k (as the hero) would have sampled this path by the light with density
   // ratios_k * lightPdf and by the phase function or BSDF with ratios_k * scatterPdf *
@@ -67,7 +71,10 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
   const int hero = int(sampleIndex % 3);
   Ray ray = cameraRay;
   const Medium* medium = scene.camera->medium;
-  int depth = 0;  // scattering vertices so far; a path with k of them has depth k + 1
+  // Scattering vertices so far (and straight crossings, where they count:
+  // Scene::crossingsCount); a path with k of them has depth k + 1.
+  int depth = 0;
+  const bool crossingsCount = scene.crossingsCount && maxDepth_ >= 0;
   bool specular = true;
   Vec3 prevP = ray.o;
   const float selectPdf = scene.lights.empty() ? 0.0f : 1.0f / float(scene.lights.size());
@@ -101,7 +108,7 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
       if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 p = flight.at(fs.t);
       Vec3 wo = -ray.d;
-      L += beta * sampleDirect(scene, p, wo, medium, nullptr, nullptr, ru, rng);
+      L += beta * sampleDirect(scene, p, wo, medium, nullptr, nullptr, ru, depth, rng);
       PhaseSample ps = medium->phase().sample(wo, rng.next2D());
       if (ps.pdf <= 0) break;
       specular = false;
@@ -126,24 +133,39 @@ Color VolPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& rng,
                            : hit.shape->areaLight->pdfLi(prevP, ray.d, hit.p, hit.ng) * selectPdf);
       }
       const BSDF* bsdf = hit.shape->bsdf;
-      if (!bsdf) {  // index-matched boundary: cross it without scattering
+      // A straight crossing: the medium may change; the path's last scattering vertex
+      // stays the one MIS weighs emission against (the shadow rays cross here too).
+      auto crossStraight = [&] {
         medium = Scene::mediumAfter(hit, ray.d, medium);
         skip = spawnSkip(hit, ray.d);
         ray = spawnRay(hit, ray.d);
+      };
+      const bool lastVertex = maxDepth_ >= 0 && depth + 1 >= maxDepth_;
+      if (!bsdf) {  // index-matched boundary: cross it without scattering
+        if (crossingsCount && ++depth >= maxDepth_) break;
+        crossStraight();
         continue;
       }
-      ++depth;
-      if (maxDepth_ >= 0 && depth >= maxDepth_) break;
       Vec3 wo = -ray.d;
       const Frame frame = shadingFrame(hit);
-      if (!bsdf->isDelta())
-        L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, ru, rng);
       Vec3 woL = frame.toLocal(wo);
+      const BSDFContext ctx = surfaceContext(hit, frame, TransportMode::Radiance);
+      // At the last vertex only a crossing that does not count goes on.
+      if (lastVertex && (crossingsCount || bsdf->passThrough(woL, ctx).isBlack())) break;
+      if (!lastVertex && !bsdf->isDelta())
+        L += beta * sampleDirect(scene, hit.p, wo, medium, &hit, &frame, ru, depth + 1, rng);
       BSDFSample bs;
       float uLobe = rng.next1D();
-      if (!bsdf->sample(woL, rng.next2D(), uLobe,
-                        surfaceContext(hit, frame, TransportMode::Radiance), bs))
-        break;
+      if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) break;
+      if (bs.passedThrough) {
+        beta *= bs.weight;
+        if (beta.isBlack()) break;
+        if (crossingsCount) ++depth;
+        crossStraight();
+        continue;
+      }
+      if (lastVertex) break;
+      ++depth;
       Vec3 wi = frame.toWorld(bs.wi);
       bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
       if (reflect == bs.transmitted) break;  // shading normal disagrees with geometry

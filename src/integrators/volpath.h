@@ -23,9 +23,10 @@ class VolPathIntegrator final : public Integrator {
   // Direct light at a medium or surface vertex by light sampling, MIS-weighted against
   // phase/BSDF sampling and over the hero channels (ratios: the path's channel density
   // ratios). hit and its shading frame are null at medium vertices. The caller
-  // multiplies by the path throughput.
+  // multiplies by the path throughput. depth: the vertex's, which bounds the shadow
+  // ray's crossings where they count (Scene::crossingsCount).
   Color sampleDirect(const Scene& scene, const Vec3& p, const Vec3& wo, const Medium* medium,
-                     const SurfaceHit* hit, const Frame* frame, const Color& ratios,
+                     const SurfaceHit* hit, const Frame* frame, const Color& ratios, int depth,
                      Rng& rng) const;
   int maxDepth_, rrDepth_;
   bool hideEmitters_;

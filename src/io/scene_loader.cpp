@@ -33,7 +33,7 @@ class Loader {
  public:
   Loader(Scene& scene, const std::map<std::string, std::string>& defines,
          const LoadOptions& options)
-      : attrs_(defines), builder_(scene), options_(options) {
+      : attrs_(defines), builder_(scene), options_(options), scene_(scene) {
     if (options.filmWidth > 0) builder_.overrideFilmSize(options.filmWidth, options.filmHeight);
   }
 
@@ -87,6 +87,7 @@ class Loader {
   }
   std::set<const void*> built_;  // top-level nodes built early (forward references)
   xml::SearchPaths searchPaths_;
+  Scene& scene_;
 };
 
 bool Loader::buildForward(const std::string& id) {
@@ -138,6 +139,8 @@ void Loader::loadFile(const std::string& path, const SourceLoc& from, const std:
     size_t dot = v->find('.');
     minor = major == 0 && dot != std::string::npos ? std::atoi(v->c_str() + dot + 1) : 6;
   }
+  // The depth rule is the main file's Mitsuba's.
+  if (includeStack_.empty()) scene_.crossingsCount = !mitsuba3;
   includeStack_.emplace_back(canonical(path), path);
   const bool outer = mitsuba3_;
   const int outerMinor = minor_;

@@ -81,6 +81,13 @@ std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, f
   return radii;
 }
 
+void boundByMeanFreePaths(const PhotonMap& map, float mfps, std::vector<float>& radii) {
+  for (size_t i = 0; i < map.size(); ++i) {
+    const float sigmaT = map[i].extinction();
+    if (sigmaT > 0) radii[i] = std::min(radii[i], mfps / sigmaT);
+  }
+}
+
 std::vector<DiscPhoton> packDiscPhotons(const PhotonMap& map, uint64_t seed) {
   std::vector<DiscPhoton> out(map.size());
   tbb::parallel_for(size_t(0), map.size(), [&](size_t i) {

@@ -39,6 +39,10 @@ Color surfaceRadianceEstimate(const PhotonMap& map, const BSDF& bsdf, const BSDF
 std::vector<float> adaptiveRadii(const PhotonMap& map, int k, float maxRadius, float scale,
                                  int group = 1);
 
+// Bounds each volume photon's radius by mfps mean free paths at the photon (its stored
+// extinction; photons without one keep theirs): radii[i] <= mfps / sigma_t,i.
+void boundByMeanFreePaths(const PhotonMap& map, float mfps, std::vector<float>& radii);
+
 enum class BeamKernel { Constant, Biweight };
 
 // A volume photon as the beam radiance estimate keeps it, beside its query structure

@@ -88,20 +88,32 @@ struct PackedPower {
 static_assert(sizeof(PackedPower) == 4);
 
 struct Photon {
-  Vec3 p;               // position
-  Color power;          // flux (see the convention above)
-  OctDirection wi;      // unit direction toward where the photon came from
-  uint8_t axis = 0;     // kd-tree split axis of the node this photon is (set by build)
-  uint8_t depth = 0;    // scattering events on the light path before this one
-  uint16_t unused = 0;  // keeps the record at 32 bytes, 4-byte aligned
+  Vec3 p;             // position
+  Color power;        // flux (see the convention above)
+  OctDirection wi;    // unit direction toward where the photon came from
+  uint8_t axis = 0;   // kd-tree split axis of the node this photon is (set by build)
+  uint8_t depth = 0;  // scattering events on the light path before this one
+  // A volume photon's extinction where it scattered (the largest channel), as the upper
+  // 16 bits of the float (bfloat16: a relative error below 1/128, toward 0); 0 for a
+  // surface photon. It bounds the photon's radius in mean free paths.
+  uint16_t extinctionBits = 0;
 
   Photon() = default;
-  Photon(const Vec3& pos, const Vec3& dirToLight, const Color& phi, int pathDepth)
+  Photon(const Vec3& pos, const Vec3& dirToLight, const Color& phi, int pathDepth,
+         float extinction = 0.0f)
       : p(pos),
         power(phi),
         wi(OctDirection::encode(dirToLight)),
-        depth(uint8_t(pathDepth > 255 ? 255 : pathDepth)) {}
+        depth(uint8_t(pathDepth > 255 ? 255 : pathDepth)),
+        extinctionBits(encodeExtinction(extinction)) {}
   Vec3 direction() const { return wi.decode(); }
+  float extinction() const { return std::bit_cast<float>(uint32_t(extinctionBits) << 16); }
+
+  // Finite positive values only; anything else is 0 (unknown).
+  static uint16_t encodeExtinction(float sigmaT) {
+    if (!(sigmaT > 0) || !(sigmaT < kInfinity)) return 0;
+    return uint16_t(std::bit_cast<uint32_t>(sigmaT) >> 16);
+  }
 };
 static_assert(sizeof(Photon) == 32, "a photon is stored in 32 bytes");
 

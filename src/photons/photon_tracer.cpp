@@ -130,7 +130,8 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
         Color stored = power(beta * eventWeight, ru * eventRatio);
         if (wantVolume && depthAllows(depth, settings.maxDepth) &&
             !(settings.skipDirectVolume && depth == 0 && direct))
-          out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth);
+          out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth,
+                                               medium->sigmaT(p).maxValue());
         ++depth;
         allSpecular = false;
         if (!depthAllows(depth, settings.maxDepth)) break;

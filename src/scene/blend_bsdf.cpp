@@ -46,6 +46,11 @@ bool BlendBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& c
   return true;
 }
 
+Color BlendBSDF::passThrough(const Vec3& wo, const BSDFContext& ctx) const {
+  const float w = weight(ctx.uv);
+  return bsdf_[0]->passThrough(wo, ctx) * (1.0f - w) + bsdf_[1]->passThrough(wo, ctx) * w;
+}
+
 std::string BlendBSDF::describe() const {
   return "blendbsdf weight=" + weight_.describe() + " of " + bsdf_[0]->describe() + " and " +
          bsdf_[1]->describe();

@@ -20,6 +20,7 @@ class BlendBSDF final : public BSDF {
               BSDFSample& out) const override;
   unsigned lobes() const override { return bsdf_[0]->lobes() | bsdf_[1]->lobes(); }
   bool anisotropic() const override { return bsdf_[0]->anisotropic() || bsdf_[1]->anisotropic(); }
+  Color passThrough(const Vec3& wo, const BSDFContext& ctx) const override;
   std::string describe() const override;
 
  private:

@@ -70,9 +70,7 @@ std::string DielectricBSDF::describe() const { return fmt::format("dielectric et
 bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFContext& ctx,
                                 BSDFSample& out) const {
   if (!ctx.wants(kDeltaLobe)) return false;
-  float F = fresnelDielectric(std::abs(wo.z), eta_);
-  // Sum of the geometric series of interreflections inside the sheet.
-  float R = F < 1.0f ? 2.0f * F / (1.0f + F) : 1.0f;
+  const float R = reflectance(std::abs(wo.z));
   out.delta = true;
   out.lobe = kDeltaLobe;
   out.pdf = 1;
@@ -84,8 +82,18 @@ bool ThinDielectricBSDF::sample(const Vec3& wo, Vec2, float uLobe, const BSDFCon
     out.wi = -wo;
     out.weight = specT_.at(ctx.uv);
     out.transmitted = true;
+    out.passedThrough = true;
   }
   return true;
+}
+float ThinDielectricBSDF::reflectance(float cosTheta) const {
+  const float F = fresnelDielectric(cosTheta, eta_);
+  // Sum of the geometric series of interreflections inside the sheet.
+  return F < 1.0f ? 2.0f * F / (1.0f + F) : 1.0f;
+}
+Color ThinDielectricBSDF::passThrough(const Vec3& wo, const BSDFContext& ctx) const {
+  if (!ctx.wants(kDeltaLobe)) return Color(0.0f);
+  return specT_.at(ctx.uv) * (1.0f - reflectance(std::abs(wo.z)));
 }
 std::string ThinDielectricBSDF::describe() const {
   return fmt::format("thindielectric eta={}", eta_);
@@ -180,6 +188,9 @@ bool TwoSidedBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext
   if (!inner_->sample(flipZ(wo), u, uLobe, ctx, out)) return false;
   out.wi = flipZ(out.wi);
   return true;
+}
+Color TwoSidedBSDF::passThrough(const Vec3& wo, const BSDFContext& ctx) const {
+  return inner_->passThrough(wo.z >= 0 ? wo : flipZ(wo), ctx);
 }
 
 }  // namespace haze

@@ -46,6 +46,10 @@ struct BSDFSample {
   float pdf = 0;
   bool delta = false;
   bool transmitted = false;
+  // The light went straight on (wi = -wo), by a part of the BSDF that passThrough()
+  // gives: a mask's transparency, a thin sheet's transmission. Such a crossing is no
+  // scattering vertex for next-event estimation, whose shadow rays cross it too.
+  bool passedThrough = false;
   unsigned lobe = 0;  // the Lobe sampled
 };
 
@@ -74,6 +78,12 @@ class BSDF {
   // perturbsNormal() (Scene::intersect puts it in hit.ns); the wrappers pass the question on.
   virtual bool perturbsNormal() const { return false; }
   virtual Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const;
+  // The weight of the part of the BSDF that lets light on unchanged in direction
+  // (f |cos| over the delta, for wi = -wo), which shadow rays cross with: black for a
+  // surface that stops them. A sample of that part sets BSDFSample::passedThrough.
+  virtual Color passThrough(const Vec3& /*wo*/, const BSDFContext& /*ctx*/) const {
+    return Color(0.0f);
+  }
   virtual std::string describe() const = 0;
   std::string id;
 };
@@ -122,9 +132,12 @@ class ThinDielectricBSDF final : public SpecularBSDF {
       : eta_(eta), specR_(specR), specT_(specT) {}
   bool sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ctx,
               BSDFSample& out) const override;
+  Color passThrough(const Vec3& wo, const BSDFContext& ctx) const override;
   std::string describe() const override;
 
  private:
+  // The sheet's reflectance at cos theta, its interreflections summed.
+  float reflectance(float cosTheta) const;
   float eta_;
   SpectrumParam specR_, specT_;
 };
@@ -198,6 +211,7 @@ class TwoSidedBSDF final : public BSDF {
   Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const override {
     return inner_->shadingNormal(hit, wo);
   }
+  Color passThrough(const Vec3& wo, const BSDFContext& ctx) const override;
   std::string describe() const override { return "twosided(" + inner_->describe() + ")"; }
 
  private:

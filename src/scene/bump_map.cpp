@@ -36,6 +36,7 @@ bool PerturbedNormalBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDF
                                  BSDFSample& out) const {
   if (!inner_->sample(wo, u, uLobe, ctx, out) || !sameSide(out.wi, ctx)) return false;
   if (rules_.shadowing) out.weight *= shadowing(out.wi, ctx);
+  out.passedThrough = false;  // a tilted sheet is a vertex: shadow rays stop at it
   return true;
 }
 

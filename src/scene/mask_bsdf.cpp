@@ -37,8 +37,15 @@ bool MaskBSDF::sample(const Vec3& wo, Vec2 u, float uLobe, const BSDFContext& ct
   out.pdf = 1;
   out.delta = true;
   out.transmitted = true;
+  out.passedThrough = true;
   out.lobe = kDeltaLobe;
   return true;
+}
+
+Color MaskBSDF::passThrough(const Vec3& wo, const BSDFContext& ctx) const {
+  if (!ctx.wants(kDeltaLobe)) return Color(0.0f);
+  const Color opacity = opacity_.at(ctx.uv);
+  return (Color(1.0f) - opacity) + opacity * inner_->passThrough(wo, ctx);
 }
 
 std::string MaskBSDF::describe() const {

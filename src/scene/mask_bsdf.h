@@ -23,6 +23,8 @@ class MaskBSDF final : public BSDF {
   Vec3 shadingNormal(const SurfaceHit& hit, const Vec3& wo) const override {
     return inner_->shadingNormal(hit, wo);
   }
+  // The transparency, and the nested BSDF's own pass-through where it is opaque.
+  Color passThrough(const Vec3& wo, const BSDFContext& ctx) const override;
   std::string describe() const override;
 
  private:

@@ -69,6 +69,13 @@ const std::vector<SettingRow<PhotonMapperSettings>>& PhotonMapperSettings::table
                 "volumeLookupSize-th nearest (clamped by volumeLookupRadius if > 0); fixed, "
                 "volumeLookupRadius (which must then be > 0)",
                 {"adaptive", "fixed"}),
+      numberRow("mfpRadius", &S::mfpRadius,
+                "haze: the beam estimate's adaptive radii at most this many mean free paths "
+                "at the photon (1 / the largest channel of the extinction where it "
+                "scattered), shrinking with the passes as the radii do: a disc much wider "
+                "than a dense medium's mean free path spreads light where it never goes "
+                "(darker beside a lit surface); 0: no bound",
+                0, 1e6),
       numberRow("radiusGroup", &S::radiusGroup,
                 "haze: the adaptive beam radii: one k-nearest search for each run of this many "
                 "photons, neighbours in the kd-tree's order, whose radius they all take (off by "

@@ -23,7 +23,7 @@ struct PhotonMapperSettings {
   int volumeLookupSize = 0;
   float volumeLookupRadius = 0;
   std::string volumeDirect = "photons", beamRadii = "adaptive";
-  float radiusScale = 0.7f;
+  float radiusScale = 0.7f, mfpRadius = 0.25f;
   int radiusGroup = 16;
   uint64_t beamPhotons = 25000;
   float beamRadius = 0.005f;

@@ -44,10 +44,11 @@ const Medium* Scene::mediumAfter(const SurfaceHit& hit, const Vec3& d, const Med
 }
 
 Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng,
-                           Color* passPdf, float skip, float tail) const {
+                           Color* passPdf, float skip, float tail,
+                           const Crossings& crossings) const {
   Color tr(1.0f);
   float remaining = dist;
-  for (int crossings = 0; crossings < 256; ++crossings) {
+  for (int n = 0; n < 256; ++n) {  // n: the surfaces crossed so far
     Ray ray{p, d, remaining};
     SurfaceHit hit;
     bool found = intersect(ray, hit);
@@ -60,7 +61,13 @@ Color Scene::transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, R
       if (passPdf) *passPdf *= t;
     }
     if (!found) return tr;
-    if (hit.shape->bsdf) return Color(0.0f);
+    if (crossings.max >= 0 && n >= crossings.max) return Color(0.0f);
+    if (const BSDF* bsdf = hit.shape->bsdf) {
+      if (!crossings.passThrough) return Color(0.0f);
+      const Frame frame = shadingFrame(hit);
+      tr *=
+          bsdf->passThrough(frame.toLocal(-d), surfaceContext(hit, frame, TransportMode::Radiance));
+    }
     if (tr.isBlack()) return tr;
     m = mediumAfter(hit, d, m);
     skip = rayEpsilon(hit.p);  // the next leg starts this far past the boundary

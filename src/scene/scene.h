@@ -19,6 +19,15 @@ namespace haze {
 // The most samples per pixel a sampler, --spp or the Python module's spp may ask for.
 inline constexpr int kMaxSampleCount = 1 << 30;
 
+// What a shadow ray may cross besides null boundaries: surfaces whose BSDF lets light
+// straight on (BSDF::passThrough: a thin sheet, a mask's transparency), with that weight,
+// and how many such surfaces and null boundaries in all (Mitsuba 0.6 counts them as path
+// vertices; -1: any number).
+struct Crossings {
+  bool passThrough = false;
+  int max = -1;
+};
+
 class Scene {
  public:
   std::string sourceFile;
@@ -33,6 +42,10 @@ class Scene {
   Film film;
   int sampleCount = 4;  // in [1, kMaxSampleCount]
   Properties integrator{"integrator", "volpath", {}};
+  // Whether a path's straight crossings (null boundaries, BSDFs' pass-through parts)
+  // count toward maxDepth as vertices: Mitsuba 0.6's rule, for 0.x files; Mitsuba 2 and
+  // 3 count scattering vertices only.
+  bool crossingsCount = false;
   Bounds3 bounds;
   Accel accel;
 
@@ -52,13 +65,16 @@ class Scene {
 
   // Transmittance from p toward direction d over distance dist (kInfinity: to
   // infinity), starting in medium m; passes through null (index-matched) boundaries,
-  // tracking the medium, and is zero if any other surface is in the way.
+  // tracking the medium, and through pass-through BSDFs with their weight where
+  // `crossings` allows; zero if any other surface is in the way, or more crossings than
+  // crossings.max.
   // passPdf, if given, is multiplied by each crossed medium's passPdf (the channels'
   // probabilities that a path sampled by them would cross the same way). The medium's
   // path runs from `skip` before p (a lift off the surface p was spawned from:
   // spawnSkip) to `tail` past dist (the margin a ray toward a light stops short by).
   Color transmittance(Vec3 p, const Vec3& d, float dist, const Medium* m, Rng& rng,
-                      Color* passPdf = nullptr, float skip = 0.0f, float tail = 0.0f) const;
+                      Color* passPdf = nullptr, float skip = 0.0f, float tail = 0.0f,
+                      const Crossings& crossings = {}) const;
 
   // The medium a ray enters when it leaves hit toward direction d.
   static const Medium* mediumAfter(const SurfaceHit& hit, const Vec3& d, const Medium* current);

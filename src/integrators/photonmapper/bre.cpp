@@ -33,6 +33,8 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     else
       radii = adaptiveRadii(map, settings_.volumeK(), maxR, settings_.radiusScale * scale,
                             settings_.radiusGroup);
+    if (settings_.beamRadii != "fixed" && settings_.mfpRadius > 0)
+      boundByMeanFreePaths(map, settings_.mfpRadius * scale, radii);
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
     query_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();
