@@ -163,7 +163,7 @@ TEST(BeamEstimate, RadiiAreBoundedByTheirPhotonsMeanFreePaths) {
   PhotonMap map(ph);
   std::vector<float> radii(3, 0.5f);
   boundByMeanFreePaths(map, 0.25f, radii);
-  EXPECT_NEAR(radii[0], 0.25f / 100.0f, 0.25f / 100.0f / 128);
+  EXPECT_NEAR(radii[0], 0.25f / 100.0f, 0.25f / 100.0f / 256);
   EXPECT_EQ(radii[1], 0.5f);
   EXPECT_EQ(radii[2], 0.5f);
 }

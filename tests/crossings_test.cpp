@@ -82,6 +82,19 @@ TEST(Crossings, AThinSheetIsNoVertexInMitsuba3Files) {
   expectMeter(sheetScene("3.0.0", 2), throughTheSheet());
 }
 
+TEST(Crossings, ThePhotonMappersPhotonsCrossAThinSheetUncountedInMitsuba3Files) {
+  // Its shadow rays stop at the sheet: the floor's light through it is the caustic map's,
+  // from photons that crossed it, and at depth 2 they may only if the crossing does not
+  // count. The density estimate (k 120 photons, one map) has a relative noise of about
+  // 1 / sqrt(120) = 9 %: a quarter of the closed form is near 3 of its standard deviations.
+  auto scene = loadSceneString(sheetScene("3.0.0", 2));
+  Properties props = test::photonMapperProps("beam", 0, 0, 200000);
+  props.set("maxDepth", Properties::Kind::Integer, 2LL, {});
+  auto integ = makeIntegrator(props);
+  const test::PixelStats p = test::renderStats(*scene, *integ, 16).at(0, 0);
+  EXPECT_NEAR(p.mean.g, throughTheSheet(), 0.25 * throughTheSheet());
+}
+
 TEST(Crossings, AThinSheetIsAVertexInMitsuba06Files) {
   // The sheet, the floor, and the sheet again on the way to the light: depth 4.
   expectMeter(sheetScene("0.6.0", 3), 0.0);

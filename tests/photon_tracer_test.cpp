@@ -164,7 +164,7 @@ TEST(PhotonTracer, StoredPhotonsPerPathAreOneOverOneMinusAlbedo) {
 
 TEST(PhotonTracer, VolumePhotonsCarryTheirExtinction) {
   // A chromatic medium: each volume photon keeps the largest channel of sigma_t where it
-  // scattered (to within bfloat16's 1/128), which bounds its radius in mean free paths.
+  // scattered (to within bfloat16's 1/256), which bounds its radius in mean free paths.
   const Color sigmaS(0.5f, 0.6f, 0.35f), sigmaA(0.3f, 0.2f, 0.45f);
   auto s = infiniteMedium(sigmaA, sigmaS, Color(1.0f));
   PhotonTracerSettings st;
@@ -173,7 +173,7 @@ TEST(PhotonTracer, VolumePhotonsCarryTheirExtinction) {
   PhotonPathOutput out;
   for (int i = 0; i < 200; ++i) emitter.tracePath(st, uint64_t(i), out);
   ASSERT_GT(out.photons[kVolumeMap].size(), 100u);
-  for (const Photon& ph : out.photons[kVolumeMap]) ASSERT_NEAR(ph.extinction(), 0.8f, 0.8f / 128);
+  for (const Photon& ph : out.photons[kVolumeMap]) ASSERT_NEAR(ph.extinction(), 0.8f, 0.8f / 256);
   EXPECT_EQ(Photon(Vec3(0.0f), Vec3(0, 0, 1), Color(1.0f), 0).extinction(), 0.0f);
 }
 

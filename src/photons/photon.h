@@ -94,7 +94,7 @@ struct Photon {
   uint8_t axis = 0;   // kd-tree split axis of the node this photon is (set by build)
   uint8_t depth = 0;  // scattering events on the light path before this one
   // A volume photon's extinction where it scattered (the largest channel), as the upper
-  // 16 bits of the float (bfloat16: a relative error below 1/128, toward 0); 0 for a
+  // 16 bits of the float, rounded (bfloat16: a relative error of at most 1/256); 0 for a
   // surface photon. It bounds the photon's radius in mean free paths.
   uint16_t extinctionBits = 0;
 
@@ -112,7 +112,7 @@ struct Photon {
   // Finite positive values only; anything else is 0 (unknown).
   static uint16_t encodeExtinction(float sigmaT) {
     if (!(sigmaT > 0) || !(sigmaT < kInfinity)) return 0;
-    return uint16_t(std::bit_cast<uint32_t>(sigmaT) >> 16);
+    return uint16_t((std::bit_cast<uint32_t>(sigmaT) + 0x8000u) >> 16);
   }
 };
 static_assert(sizeof(Photon) == 32, "a photon is stored in 32 bytes");

@@ -83,7 +83,12 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
   const int hero = int(index % 3);
   Color ru(1.0f);
   auto power = [&](const Color& b, const Color& r) { return b / r.average(); };
-  int depth = 0;            // scattering events so far (null boundaries do not count)
+  int depth = 0;  // scattering events so far (null boundaries do not count)
+  // The path's depth by the file's rule, which maxDepth bounds: the events, less the
+  // straight crossings of Mitsuba 2/3 files, plus the null boundaries of 0.x files
+  // (Scene::crossingsCount).
+  int length = 0;
+  const bool crossingsCount = scene_.crossingsCount;
   bool allSpecular = true;  // every event so far was a specular one
 
   constexpr int kMaxEvents = 1 << 16;  // a cap against endless paths, counted if reached
@@ -105,7 +110,7 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
     Color eventRatio(1.0f);  // and ru by
     bool mediumEvent = false;
     if (medium) {
-      if (wantBeams && depthAllows(depth, settings.maxDepth) &&
+      if (wantBeams && depthAllows(length, settings.maxDepth) &&
           !(settings.skipDirectVolume && depth == 0 && direct)) {
         // The whole flight, to the surface or where the medium ends, whatever distance
         // is sampled below (a long beam: its transmittance is applied at query time).
@@ -128,13 +133,14 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
         eventRatio = fs.pdf / fs.heroPdf;
         // Stored power: the path's power through the collision.
         Color stored = power(beta * eventWeight, ru * eventRatio);
-        if (wantVolume && depthAllows(depth, settings.maxDepth) &&
+        if (wantVolume && depthAllows(length, settings.maxDepth) &&
             !(settings.skipDirectVolume && depth == 0 && direct))
           out.photons[kVolumeMap].emplace_back(p, -ray.d, stored, depth,
                                                medium->sigmaT(p).maxValue());
         ++depth;
+        ++length;
         allSpecular = false;
-        if (!depthAllows(depth, settings.maxDepth)) break;
+        if (!depthAllows(length, settings.maxDepth)) break;
         PhaseSample ps = medium->phase().sample(-ray.d, rng.next2D());
         if (ps.pdf <= 0) break;  // (sampled exactly: weight 1)
         ray = {p, ps.wi, kInfinity};
@@ -150,13 +156,14 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
       if (!found) break;
       const BSDF* bsdf = hit.shape->bsdf;
       if (!bsdf) {  // index-matched boundary
+        if (crossingsCount && !depthAllows(++length, settings.maxDepth)) break;
         medium = Scene::mediumAfter(hit, ray.d, medium);
         skip = spawnSkip(hit, ray.d);
         ray = spawnRay(hit, ray.d);
         continue;
       }
       Vec3 wo = -ray.d;  // toward where the photon came from
-      if (bsdf->hasDiffuse() && (depth > 0 || !direct) && depthAllows(depth, settings.maxDepth)) {
+      if (bsdf->hasDiffuse() && (depth > 0 || !direct) && depthAllows(length, settings.maxDepth)) {
         // Direct photons are left out where the renderer samples direct light.
         if (allSpecular) {
           if (wantCaustic) out.photons[kCausticMap].emplace_back(hit.p, wo, power(beta, ru), depth);
@@ -164,13 +171,20 @@ void PhotonEmitter::tracePath(const PhotonTracerSettings& settings, uint64_t ind
           out.photons[kGlobalMap].emplace_back(hit.p, wo, power(beta, ru), depth);
         }
       }
-      ++depth;
-      if (!depthAllows(depth, settings.maxDepth)) break;
       const Frame frame = shadingFrame(hit);
+      const Vec3 woL = frame.toLocal(wo);
+      const BSDFContext ctx = surfaceContext(hit, frame, TransportMode::Importance);
+      // At the last vertex only a straight crossing that does not count goes on.
+      const bool last = !depthAllows(length + 1, settings.maxDepth);
+      if (last && (crossingsCount || bsdf->passThrough(woL, ctx).isBlack())) break;
       BSDFSample bs;
       float uLobe = rng.next1D();
-      const BSDFContext ctx = surfaceContext(hit, frame, TransportMode::Importance);
-      if (!bsdf->sample(frame.toLocal(wo), rng.next2D(), uLobe, ctx, bs)) break;
+      if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) break;
+      ++depth;
+      if (crossingsCount || !bs.passedThrough) {
+        if (last) break;
+        ++length;
+      }
       Vec3 wi = frame.toWorld(bs.wi);
       bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
       if (reflect == bs.transmitted) break;  // shading normal disagrees with geometry

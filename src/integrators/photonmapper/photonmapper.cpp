@@ -189,9 +189,12 @@ Color PhotonMapperIntegrator::Li(const Scene& scene, const Ray& cameraRay, Rng& 
 
 Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, const Medium* medium,
                                     int depth, bool countEmission, Rng& rng, float skip) const {
-  // depth: glossy and specular bounces so far. countEmission: false right after a glossy
-  // bounce, whose vertex sampled the lights directly.
+  // depth: glossy and specular bounces so far (but straight crossings in Mitsuba 2/3
+  // files); crossed: the null boundaries crossed, in 0.x files (Scene::crossingsCount).
+  // countEmission: false right after a glossy bounce, whose vertex sampled the lights
+  // directly.
   Color L(0.0f), beta(1.0f);
+  int crossed = 0;
   Ray ray = startRay;
   for (int guard = 0; guard < 10000; ++guard) {
     SurfaceHit hit;
@@ -213,6 +216,7 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     if (hit.shape->areaLight && emission) L += beta * hit.shape->areaLight->Le(hit.ng, -ray.d);
     const BSDF* bsdf = hit.shape->bsdf;
     if (!bsdf) {  // index-matched boundary
+      crossed += scene.crossingsCount;
       medium = Scene::mediumAfter(hit, ray.d, medium);
       skip = spawnSkip(hit, ray.d);
       ray = spawnRay(hit, ray.d);
@@ -234,11 +238,14 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
                                     settings_.lookupSize, globalRadius_ * globalRadius_, scratch);
       L += beta * Ls;
     }
-    // Glossy and delta lobes continue the path, sampled alone.
-    if (!bsdf->hasSpecular() || (settings_.maxDepth >= 0 && depth + 2 > settings_.maxDepth)) break;
+    // Glossy and delta lobes continue the path, sampled alone; at the last vertex only a
+    // straight crossing that does not count.
+    if (!bsdf->hasSpecular()) break;
     const BSDFContext ctx =
         surfaceContext(hit, frame, TransportMode::Radiance, kGlossyLobe | kDeltaLobe);
     const Vec3 woL = frame.toLocal(wo);
+    const bool last = settings_.maxDepth >= 0 && depth + crossed + 2 > settings_.maxDepth;
+    if (last && (scene.crossingsCount || bsdf->passThrough(woL, ctx).isBlack())) break;
     if (depth == 0 && settings_.glossySamples > 1 && (bsdf->lobes() & kGlossyLobe)) {
       // The first glossy surface a camera ray meets is integrated with glossySamples
       // directions (Mitsuba's glossySamples); each goes on as a path of its own.
@@ -249,8 +256,10 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
         if (!bsdf->sample(woL, rng.next2D(), uLobe, ctx, bs)) continue;
         Vec3 wi = frame.toWorld(bs.wi);
         if ((dot(wi, hit.ng) * dot(wo, hit.ng) > 0) == bs.transmitted) continue;
-        sum += bs.weight * trace(scene, spawnRay(hit, wi), Scene::mediumAfter(hit, wi, medium), 1,
-                                 bs.delta, rng, spawnSkip(hit, wi));
+        if (last && !bs.passedThrough) continue;
+        const int next = crossed + (scene.crossingsCount || !bs.passedThrough);
+        sum += bs.weight * trace(scene, spawnRay(hit, wi), Scene::mediumAfter(hit, wi, medium),
+                                 next, bs.delta, rng, spawnSkip(hit, wi));
       }
       L += beta * sum / float(settings_.glossySamples);
       break;
@@ -261,9 +270,10 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
     Vec3 wi = frame.toWorld(bs.wi);
     bool reflect = dot(wi, hit.ng) * dot(wo, hit.ng) > 0;
     if (reflect == bs.transmitted) break;
+    if (last && !bs.passedThrough) break;
     beta *= bs.weight;
     if (beta.isBlack()) break;
-    ++depth;
+    if (scene.crossingsCount || !bs.passedThrough) ++depth;
     countEmission = bs.delta;
     medium = Scene::mediumAfter(hit, wi, medium);
     skip = spawnSkip(hit, wi);
