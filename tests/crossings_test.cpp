@@ -45,9 +45,10 @@ TEST(Crossings, ThinSheetAndMaskPassThroughTheirTransmission) {
   EXPECT_TRUE(diffuse->passThrough(Vec3(0, 0, 1), {}).isBlack());
 }
 
-// The meter at (0, 0, 2) looks straight down at the floor z = 0 (albedo 0.5) through a
-// sheet at z = 1; the point light (intensity 1) is at (0.5, 0, 2).
-std::string sheetScene(const std::string& version, int maxDepth) {
+// A scene of the file version given, volpath up to maxDepth: the meter at (0, 0, 2) looks
+// straight down at the floor z = 0 (albedo 0.5), lit by a point light (intensity 1) at
+// (0.5, 0, 2), with `between` (written in that version's names) in the way.
+std::string floorScene(const std::string& version, int maxDepth, const std::string& between) {
   const bool m3 = version[0] != '0';
   return fmt::format(R"(<scene version="{0}">
   <integrator type="volpath"><integer name="{1}" value="{2}"/></integrator>
@@ -57,11 +58,20 @@ std::string sheetScene(const std::string& version, int maxDepth) {
     <rgb name="intensity" value="1, 1, 1"/></emitter>
   <shape type="rectangle"><transform name="{3}"><scale value="10"/></transform>
     <bsdf type="diffuse"><rgb name="reflectance" value="0.5, 0.5, 0.5"/></bsdf></shape>
-  <shape type="rectangle"><transform name="{3}"><scale value="10"/><translate z="1"/></transform>
-    <bsdf type="thindielectric"><float name="{4}" value="1.5"/></bsdf></shape>
+  {4}
 </scene>)",
                      version, m3 ? "max_depth" : "maxDepth", maxDepth, m3 ? "to_world" : "toWorld",
-                     m3 ? "int_ior" : "intIOR");
+                     between);
+}
+
+// A thin sheet at z = 1.
+std::string sheetScene(const std::string& version, int maxDepth) {
+  const bool m3 = version[0] != '0';
+  return floorScene(version, maxDepth,
+                    fmt::format(R"(<shape type="rectangle"><transform name="{0}"><scale value="10"/>
+    <translate z="1"/></transform><bsdf type="thindielectric"><float name="{1}" value="1.5"/>
+    </bsdf></shape>)",
+                                m3 ? "to_world" : "toWorld", m3 ? "int_ior" : "intIOR"));
 }
 
 // The floor's direct light through the sheet, seen through it.
@@ -105,22 +115,14 @@ TEST(Crossings, AThinSheetIsAVertexInMitsuba06Files) {
 // in place of the sheet: two crossings each way.
 std::string slabScene(const std::string& version, int maxDepth) {
   const bool m3 = version[0] != '0';
-  return fmt::format(R"(<scene version="{0}">
-  <integrator type="volpath"><integer name="{1}" value="{2}"/></integrator>
-  <medium type="homogeneous" id="m"><rgb name="{4}" value="0, 0, 0"/>
-    <rgb name="{5}" value="0, 0, 0"/></medium>
-  <sensor type="radiancemeter"><transform name="{3}">
-    <lookat origin="0, 0, 2" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>
-  <emitter type="point"><point name="position" x="0.5" y="0" z="2"/>
-    <rgb name="intensity" value="1, 1, 1"/></emitter>
-  <shape type="rectangle"><transform name="{3}"><scale value="10"/></transform>
-    <bsdf type="diffuse"><rgb name="reflectance" value="0.5, 0.5, 0.5"/></bsdf></shape>
-  <shape type="cube"><transform name="{3}"><scale x="10" y="10" z="0.1"/><translate z="1"/></transform>
-    {6}<ref name="interior" id="m"/></shape>
-</scene>)",
-                     version, m3 ? "max_depth" : "maxDepth", maxDepth, m3 ? "to_world" : "toWorld",
-                     m3 ? "sigma_a" : "sigmaA", m3 ? "sigma_s" : "sigmaS",
-                     m3 ? R"(<bsdf type="null"/>)" : "");
+  return floorScene(
+      version, maxDepth,
+      fmt::format(R"(<medium type="homogeneous" id="m"><rgb name="{1}" value="0, 0, 0"/>
+    <rgb name="{2}" value="0, 0, 0"/></medium>
+  <shape type="cube"><transform name="{0}"><scale x="10" y="10" z="0.1"/><translate z="1"/>
+    </transform>{3}<ref name="interior" id="m"/></shape>)",
+                  m3 ? "to_world" : "toWorld", m3 ? "sigma_a" : "sigmaA", m3 ? "sigma_s" : "sigmaS",
+                  m3 ? R"(<bsdf type="null"/>)" : ""));
 }
 
 TEST(Crossings, NullBoundariesCountAsVerticesInMitsuba06FilesOnly) {
