@@ -28,13 +28,13 @@ class BeamRadianceEstimator final : public VolumeEstimator {
     release();
     const float maxR = settings_.volumeLookupRadius > 0 ? pass.volumeRadius : kInfinity;
     std::vector<float> radii;
-    if (settings_.beamRadii == "fixed")
+    if (settings_.beamRadii == "fixed") {
       radii.assign(map.size(), maxR * scale);  // as given: radiusScale is the adaptive radii's
-    else
+    } else {
       radii = adaptiveRadii(map, settings_.volumeK(), maxR, settings_.radiusScale * scale,
                             settings_.radiusGroup);
-    if (settings_.beamRadii != "fixed" && settings_.mfpRadius > 0)
-      boundByMeanFreePaths(map, settings_.mfpRadius * scale, radii);
+      if (settings_.mfpRadius > 0) boundByMeanFreePaths(map, settings_.mfpRadius * scale, radii);
+    }
     std::vector<Vec3> centers(map.size());
     for (size_t i = 0; i < map.size(); ++i) centers[i] = map[i].p;
     query_ = settings_.beamQuery == "bvh" ? makeBvhDiscQuery() : makeEmbreeDiscQuery();

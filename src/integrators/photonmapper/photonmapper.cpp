@@ -257,7 +257,11 @@ Color PhotonMapperIntegrator::trace(const Scene& scene, const Ray& startRay, con
         Vec3 wi = frame.toWorld(bs.wi);
         if ((dot(wi, hit.ng) * dot(wo, hit.ng) > 0) == bs.transmitted) continue;
         if (last && !bs.passedThrough) continue;
-        const int next = crossed + (scene.crossingsCount || !bs.passedThrough);
+        // At least 1, so that the path it goes on as integrates no glossy surface with
+        // glossySamples again (a straight crossing of a 2/3 file, a masked leaf's
+        // transparency, counts here: behind layers of masked glossy leaves the paths would
+        // multiply by glossySamples at each).
+        const int next = std::max(1, crossed + (scene.crossingsCount || !bs.passedThrough));
         sum += bs.weight * trace(scene, spawnRay(hit, wi), Scene::mediumAfter(hit, wi, medium),
                                  next, bs.delta, rng, spawnSkip(hit, wi));
       }
